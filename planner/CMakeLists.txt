@@ -1,0 +1,15 @@
+# Robot-side code. Links Eigen, OctoMap and PCL only: nothing here may know the
+# simulator (no Embree, assimp, yaml-cpp, OSMesa, libpng).
+
+# Message-like value types shared with the simulator (Eigen only).
+add_library(oto_types INTERFACE)
+target_include_directories(oto_types INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(oto_types INTERFACE Eigen3::Eigen)
+
+add_library(oto_planner
+  src/occupancy_map.cpp
+)
+target_include_directories(oto_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(oto_planner SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
+target_link_libraries(oto_planner PUBLIC oto_types Eigen3::Eigen octomap PRIVATE oto_warnings
+  pcl_common pcl_kdtree pcl_search pcl_features pcl_sample_consensus pcl_segmentation pcl_filters)

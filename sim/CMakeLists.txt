@@ -1,0 +1,11 @@
+# Simulator side: the true world (meshes, ray casting, vehicle, ground truth),
+# configuration and I/O. Apps in sim/apps are where sim and planner meet.
+
+# Meshes (assimp) - used by everything on the simulator side.
+add_library(oto_sim_mesh src/mesh.cpp)
+target_include_directories(oto_sim_mesh PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(oto_sim_mesh PUBLIC oto_types Eigen3::Eigen PRIVATE assimp::assimp oto_warnings)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/render.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/worldgen.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/core.cmake)

@@ -1,0 +1,36 @@
+#pragma once
+// What decides where the vehicle goes: a scripted route now, exploration
+// planners later. The simulation loop calls it; it never sees the mesh.
+
+#include <optional>
+#include <string>
+
+#include "oto/sim/vehicle.hpp"
+#include "oto/types/pose.hpp"
+#include "oto/types/scan.hpp"
+
+namespace oto::sim {
+
+enum class DriverStatus { kRunning, kDone, kStuck };
+
+struct DriverInput {
+  double t_s = 0.0;
+  VehicleState vehicle;
+  bool vehicle_has_path = false;  // false once the last path was driven to its end
+};
+
+struct DriverCommand {
+  DriverStatus status = DriverStatus::kRunning;
+  std::optional<Path> path;  // set: replace the vehicle's path (empty path = stop)
+};
+
+class Driver {
+ public:
+  virtual ~Driver() = default;
+  // Every scan, as soon as it is taken (mapping happens here).
+  virtual void on_scan(const Scan& scan, const VehicleState& vehicle) = 0;
+  // Every planning period.
+  virtual DriverCommand plan(const DriverInput& input) = 0;
+};
+
+}  // namespace oto::sim

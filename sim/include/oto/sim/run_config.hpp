@@ -1,0 +1,26 @@
+#pragma once
+// All simulator parameters of a run, loaded from YAML files layered over the
+// built-in defaults (later files override earlier ones, key by key).
+
+#include <filesystem>
+#include <vector>
+
+#include "oto/sim/ground_truth.hpp"
+#include "oto/sim/lidar.hpp"
+#include "oto/sim/simulation.hpp"
+#include "oto/sim/vehicle.hpp"
+
+namespace oto::sim {
+
+struct RunConfig {
+  LidarConfig lidar;
+  VehicleConfig vehicle;
+  SimConfig sim;
+  GroundTruthConfig ground_truth;
+};
+
+// Throws InputError naming the file and the key on syntax errors, unknown
+// keys, wrong types and out-of-range values.
+RunConfig load_run_config(const std::vector<std::filesystem::path>& files);
+
+}  // namespace oto::sim

@@ -1,0 +1,46 @@
+#pragma once
+// Writes one run's files (metrics.csv, trajectory.csv, summary.json, PNG
+// renders) into a staging folder and moves it into place only when complete,
+// so an interrupted or failed run never leaves half-written results.
+
+#include <filesystem>
+#include <string>
+
+#include "oto/sim/json_writer.hpp"
+#include "oto/sim/render.hpp"
+#include "oto/sim/simulation.hpp"
+
+namespace oto::sim {
+
+struct RunIdentity {
+  std::string world;
+  std::string method;
+  uint64_t seed = 0;
+};
+
+// Summary keys fixed by the simulator (later work adds keys, never renames).
+JsonObject make_summary(const RunIdentity& id, const RunResult& result);
+
+class RunOutput {
+ public:
+  // Creates the staging folder beside out_dir. Throws InputError if the parent
+  // of out_dir cannot be created or written.
+  explicit RunOutput(std::filesystem::path out_dir);
+  ~RunOutput();  // removes the staging folder unless commit() succeeded
+  RunOutput(const RunOutput&) = delete;
+  RunOutput& operator=(const RunOutput&) = delete;
+
+  const std::filesystem::path& staging() const { return staging_; }
+  void write_metrics(const RunResult& result) const;
+  void write_trajectory(const RunResult& result) const;
+  void write_text(const std::string& name, const std::string& text) const;
+  // Replaces out_dir (if it exists) by the staging folder.
+  void commit();
+
+ private:
+  std::filesystem::path out_dir_;
+  std::filesystem::path staging_;
+  bool committed_ = false;
+};
+
+}  // namespace oto::sim

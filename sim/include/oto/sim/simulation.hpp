@@ -1,0 +1,70 @@
+#pragma once
+// The simulation loop on a fixed sim clock: vehicle integration, LiDAR scans
+// at their rate, the driver at its planning period, ground-truth metrics, and
+// the stop conditions (driver done, time cap, stuck).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "oto/sim/coverage.hpp"
+#include "oto/sim/driver.hpp"
+#include "oto/sim/lidar.hpp"
+#include "oto/sim/render.hpp"
+#include "oto/sim/vehicle.hpp"
+
+namespace oto::sim {
+
+struct SimConfig {
+  double vehicle_rate_hz = 50.0;
+  double planning_period_s = 1.0;
+  double time_cap_s = 3600.0;       // sim seconds
+  double stuck_timeout_s = 60.0;    // no progress for this long ends the run
+  double stuck_radius_m = 0.5;      // progress = leaving this radius
+  double distance_step_m = 0.2;     // distance accumulates steps of at least this (CMU)
+  double trajectory_rate_hz = 10.0;
+  void validate() const;
+};
+
+enum class RunStatus { kComplete, kTimeCap, kStuck, kError };
+const char* to_string(RunStatus s);
+
+struct MetricsRow {
+  double time_s = 0.0;
+  double distance_m = 0.0;
+  double explored_volume_m3 = 0.0;
+  double coverage = 0.0;
+  double planner_ms = 0.0;  // wall time of the driver's last planning call
+};
+
+struct RunResult {
+  RunStatus status = RunStatus::kError;
+  double exploration_time_s = 0.0;  // from the first move to the end
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double distance_m = 0.0;
+  double coverage = 0.0;
+  double explored_volume_m3 = 0.0;
+  int collisions = 0;
+  int refused_steps = 0;
+  size_t scans = 0;
+  size_t planner_calls = 0;
+  std::vector<MetricsRow> metrics;
+  std::vector<TrajectorySample> trajectory;
+  std::vector<double> trajectory_yaw_rad;
+  std::vector<Eigen::Vector3f> render_points_W;
+};
+
+struct SimWorld {
+  const Raycaster* caster = nullptr;
+  const Terrain* terrain = nullptr;
+  const Lidar* lidar = nullptr;
+  const GroundTruth* ground_truth = nullptr;
+  Pose2_5 start;
+};
+
+// Runs one episode. seed drives the sensor noise (the only randomness here).
+RunResult run_simulation(const SimWorld& world, const VehicleConfig& vehicle_config,
+                         const SimConfig& config, Driver& driver, uint64_t seed);
+
+}  // namespace oto::sim

@@ -1,0 +1,76 @@
+#pragma once
+// Kinematic ground vehicle (unicycle) that follows a path of waypoints,
+// stands on the true walkable surface and refuses steps that would collide.
+
+#include "oto/sim/terrain.hpp"
+#include "oto/types/pose.hpp"
+
+namespace oto::sim {
+
+struct VehicleConfig {
+  // Defaults follow the CMU simulator's vehicle (DESIGN.md §4).
+  double max_speed_mps = 2.0;
+  double max_accel_mps2 = 2.5;
+  double max_yaw_rate_dps = 90.0;
+  double yaw_gain_per_s = 4.0;               // yaw rate = gain * heading error (clamped)
+  // Above this heading error the vehicle stops and turns in place; below
+  // full_speed_heading_error_rad it drives at full speed, linear in between.
+  double turn_in_place_heading_error_rad = 0.6;
+  double full_speed_heading_error_rad = 0.2;
+  double lookahead_m = 0.6;                  // carrot distance along the path
+  double goal_tolerance_m = 0.25;            // path end reached within this
+  double corner_speed_mps = 0.4;             // speed for sharp corners (slows before them)
+  BodyConfig body;
+  void validate() const;
+};
+
+struct VehicleState {
+  Pose2_5 pose;            // base on the ground
+  double speed_mps = 0.0;  // forward speed
+  double yaw_rate_rps = 0.0;
+};
+
+enum class StepOutcome { kIdle, kMoved, kTurned, kRefused, kArrived };
+
+class Vehicle {
+ public:
+  // The start pose is taken as given; callers check it with Terrain first so
+  // that the error can name the world file.
+  Vehicle(const VehicleConfig& config, const Terrain& terrain, const Pose2_5& start);
+
+  const VehicleConfig& config() const { return config_; }
+  const VehicleState& state() const { return state_; }
+
+  void set_path(const Path& path);  // replaces the current path (empty = stop)
+  bool has_path() const { return !path_.waypoints_W.empty(); }
+  StepOutcome step(double dt_s);
+
+  // Refused steps (would collide / no ground / step too large / too steep),
+  // and collision events (a refused step because the body would touch the
+  // mesh, right after a step that was not refused).
+  int refused_steps() const { return refused_steps_; }
+  int collision_events() const { return collision_events_; }
+  Placement last_refusal() const { return last_refusal_; }
+
+ private:
+  struct Guidance {
+    Eigen::Vector2d carrot;
+    double remaining_m = 0.0;
+    double speed_limit_mps = 0.0;
+  };
+  Guidance guidance();
+  void advance_projection();
+
+  VehicleConfig config_;
+  const Terrain& terrain_;
+  VehicleState state_;
+  Path path_;
+  std::vector<double> cumulative_m_;  // planar arc length at each waypoint
+  size_t segment_ = 0;  // index of the path segment the vehicle is on
+  int refused_steps_ = 0;
+  int collision_events_ = 0;
+  bool last_step_refused_ = false;
+  Placement last_refusal_ = Placement::kOk;
+};
+
+}  // namespace oto::sim

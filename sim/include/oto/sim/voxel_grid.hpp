@@ -1,0 +1,56 @@
+#pragma once
+// Dense index of axis-aligned voxels over a box, aligned to multiples of the
+// voxel size in W (so voxel boundaries do not depend on the box).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+
+namespace oto::sim {
+
+class VoxelGrid {
+ public:
+  VoxelGrid() = default;
+  VoxelGrid(const Eigen::AlignedBox3d& box_W, double voxel_m) : voxel_m_(voxel_m) {
+    for (int a = 0; a < 3; ++a) {
+      first_[a] = static_cast<int64_t>(std::floor(box_W.min()[a] / voxel_m));
+      const auto last = static_cast<int64_t>(std::floor(box_W.max()[a] / voxel_m));
+      dims_[a] = last - first_[a] + 1;
+    }
+  }
+  VoxelGrid(const Eigen::Matrix<int64_t, 3, 1>& first, const Eigen::Matrix<int64_t, 3, 1>& dims,
+            double voxel_m)
+      : voxel_m_(voxel_m), first_(first), dims_(dims) {}
+
+  double voxel_m() const { return voxel_m_; }
+  size_t size() const { return static_cast<size_t>(dims_.prod()); }
+  const Eigen::Matrix<int64_t, 3, 1>& first() const { return first_; }
+  const Eigen::Matrix<int64_t, 3, 1>& dims() const { return dims_; }
+
+  // Global integer coordinates of the voxel holding p (not bounded by the grid).
+  Eigen::Matrix<int64_t, 3, 1> key(const Eigen::Vector3f& p) const {
+    return {static_cast<int64_t>(std::floor(p.x() / voxel_m_)),
+            static_cast<int64_t>(std::floor(p.y() / voxel_m_)),
+            static_cast<int64_t>(std::floor(p.z() / voxel_m_))};
+  }
+  std::optional<size_t> index(const Eigen::Vector3f& p) const { return index_of_key(key(p)); }
+  std::optional<size_t> index_of_key(const Eigen::Matrix<int64_t, 3, 1>& k) const {
+    const Eigen::Matrix<int64_t, 3, 1> l = k - first_;
+    if ((l.array() < 0).any() || (l.array() >= dims_.array()).any()) return std::nullopt;
+    return static_cast<size_t>((l.z() * dims_.y() + l.y()) * dims_.x() + l.x());
+  }
+  Eigen::Vector3d center(size_t index) const {
+    const auto i = static_cast<int64_t>(index);
+    const int64_t x = i % dims_.x(), y = (i / dims_.x()) % dims_.y(), z = i / (dims_.x() * dims_.y());
+    return (Eigen::Vector3d(x + first_.x(), y + first_.y(), z + first_.z()).array() + 0.5) * voxel_m_;
+  }
+
+ private:
+  double voxel_m_ = 0.5;
+  Eigen::Matrix<int64_t, 3, 1> first_{0, 0, 0};
+  Eigen::Matrix<int64_t, 3, 1> dims_{0, 0, 0};
+};
+
+}  // namespace oto::sim
