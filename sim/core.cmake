@@ -17,8 +17,8 @@ add_library(oto_sim
   src/scenario.cpp
 )
 target_include_directories(oto_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(oto_sim PUBLIC oto_sim_mesh oto_render oto_types Eigen3::Eigen Threads::Threads
+target_link_libraries(oto_sim PUBLIC oto_sim_mesh oto_types Eigen3::Eigen Threads::Threads
   PRIVATE embree yaml-cpp oto_warnings)
 
 add_executable(oto_explore apps/oto_explore.cpp)
-target_link_libraries(oto_explore PRIVATE oto_sim oto_warnings)
+target_link_libraries(oto_explore PRIVATE oto_sim oto_render oto_warnings)

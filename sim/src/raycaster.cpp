@@ -100,8 +100,12 @@ std::optional<RayHit> Raycaster::cast(const Eigen::Vector3f& origin_W, const Eig
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   RayHit hit;
   hit.t = rh.ray.tfar;
-  hit.normal_W = Eigen::Vector3f(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z).normalized();
   hit.triangle = rh.hit.primID;
+  // Right-hand rule on the stored vertex order (outward for outward-wound solids);
+  // computed here rather than taken from Embree's Ng to make the convention explicit.
+  const auto& tri = mesh_.triangles[hit.triangle];
+  const auto& v = mesh_.vertices_W;
+  hit.normal_W = (v[tri[1]] - v[tri[0]]).cross(v[tri[2]] - v[tri[0]]).normalized();
   return hit;
 }
 

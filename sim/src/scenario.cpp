@@ -22,7 +22,7 @@ Scenario::Scenario(const std::filesystem::path& world_yaml, const RunConfig& con
     throw InputError(file, "start.position_m", "start pose is not above walkable ground");
   start_ = spec_.start;
   start_.position_W.z() = ground->z;
-  if (terrain_->body_collides(start_.position_W))
+  if (terrain_->body_collides(start_.position_W) || terrain_->inside_solid(start_.position_W))
     throw InputError(file, "start.position_m", "start pose is inside an obstacle");
 }
 

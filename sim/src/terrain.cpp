@@ -54,6 +54,23 @@ bool Terrain::body_collides(const Eigen::Vector3d& base_W) const {
                               static_cast<float>(r));
 }
 
+bool Terrain::inside_solid(const Eigen::Vector3d& base_W) const {
+  const Eigen::Vector3f centre =
+      base_W.cast<float>() + Eigen::Vector3f(0, 0, static_cast<float>(0.5 * config_.height_m));
+  int hits = 0, back = 0;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        const Eigen::Vector3f dir = Eigen::Vector3f(dx, dy, dz).normalized();
+        const auto hit = caster_.cast(centre, dir, 0.0f, 1e4f);
+        if (!hit) continue;
+        ++hits;
+        back += hit->normal_W.dot(dir) > 0.0f;
+      }
+  return hits >= 20 && back >= 0.9 * hits;  // 26 directions in all
+}
+
 PlacementResult Terrain::place(double x, double y, double z_prev) const {
   const double step = config_.max_step_m;
   const auto ground = ground_below(x, y, z_prev + step, 2.0 * step + 1e-3);

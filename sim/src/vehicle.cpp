@@ -142,15 +142,15 @@ Vehicle::Guidance Vehicle::guidance() {
 
 StepOutcome Vehicle::step(double dt_s) {
   if (!has_path()) {
-    state_.speed_mps = 0.0;
+    // Without a path the vehicle brakes to a stop, still rolling straight.
     state_.yaw_rate_rps = 0.0;
-    return StepOutcome::kIdle;
+    state_.speed_mps = std::max(0.0, state_.speed_mps - config_.max_accel_mps2 * dt_s);
+    if (state_.speed_mps <= 0.0) return StepOutcome::kIdle;
+    return move(state_.speed_mps * dt_s);
   }
   const Guidance g = guidance();
   if (g.remaining_m <= config_.goal_tolerance_m) {
     path_ = Path{};
-    state_.speed_mps = 0.0;
-    state_.yaw_rate_rps = 0.0;
     return StepOutcome::kArrived;
   }
   const Eigen::Vector2d p = xy(state_.pose.position_W);
@@ -170,6 +170,10 @@ StepOutcome Vehicle::step(double dt_s) {
 
   const double ds = state_.speed_mps * dt_s;
   if (ds <= 1e-9) return StepOutcome::kTurned;
+  return move(ds);
+}
+
+StepOutcome Vehicle::move(double ds) {
   const double x = state_.pose.position_W.x() + ds * std::cos(state_.pose.yaw_rad);
   const double y = state_.pose.position_W.y() + ds * std::sin(state_.pose.yaw_rad);
   const PlacementResult placed = terrain_.place(x, y, state_.pose.position_W.z());

@@ -13,7 +13,7 @@ namespace oto::sim {
 
 struct RayHit {
   float t = 0.0f;                // distance along the (unit) direction
-  Eigen::Vector3f normal_W;      // unit geometric normal (winding-dependent sign)
+  Eigen::Vector3f normal_W;      // unit normal, right-hand rule on the vertex order
   uint32_t triangle = 0;
 };
 

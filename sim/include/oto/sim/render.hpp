@@ -11,13 +11,9 @@
 #include <vector>
 
 #include "oto/sim/mesh.hpp"
+#include "oto/sim/trajectory.hpp"
 
 namespace oto::sim {
-
-struct TrajectorySample {
-  double t_s = 0.0;
-  Eigen::Vector3d position_W{0, 0, 0};
-};
 
 struct RenderScene {
   const TriangleMesh* mesh = nullptr;           // true world (required)

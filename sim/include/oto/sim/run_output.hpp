@@ -7,7 +7,6 @@
 #include <string>
 
 #include "oto/sim/json_writer.hpp"
-#include "oto/sim/render.hpp"
 #include "oto/sim/simulation.hpp"
 
 namespace oto::sim {

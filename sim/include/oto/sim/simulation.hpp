@@ -10,7 +10,7 @@
 #include "oto/sim/coverage.hpp"
 #include "oto/sim/driver.hpp"
 #include "oto/sim/lidar.hpp"
-#include "oto/sim/render.hpp"
+#include "oto/sim/trajectory.hpp"
 #include "oto/sim/vehicle.hpp"
 
 namespace oto::sim {

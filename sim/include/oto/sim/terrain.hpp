@@ -46,6 +46,12 @@ class Terrain {
   // [ground_clearance, height] above the ground point base_W.
   bool body_collides(const Eigen::Vector3d& base_W) const;
 
+  // True if the body's centre lies inside a closed solid: nearly every ray
+  // from it meets the back of a face. Relies on consistently wound meshes
+  // (outward normals on solids, inward on rooms), as the generator writes;
+  // with random winding it answers false.
+  bool inside_solid(const Eigen::Vector3d& base_W) const;
+
   // Can the vehicle, standing on the ground at z_prev, move to (x, y)? Checks
   // ground (within max_step up or down), slope and body collision.
   PlacementResult place(double x, double y, double z_prev) const;

@@ -60,6 +60,7 @@ class Vehicle {
   };
   Guidance guidance();
   void advance_projection();
+  StepOutcome move(double ds);  // forward along the heading, refused if it cannot stand there
 
   VehicleConfig config_;
   const Terrain& terrain_;

@@ -1,0 +1,16 @@
+include(GoogleTest)
+
+# One executable per area keeps rebuilds small; all run under ctest.
+function(oto_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE oto_sim GTest::gtest_main oto_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
+  target_compile_definitions(${name} PRIVATE
+    OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+oto_test(test_raycaster sim/test_raycaster.cpp)
+oto_test(test_lidar sim/test_lidar.cpp)
+oto_test(test_vehicle sim/test_vehicle.cpp)
+oto_test(test_input_errors sim/test_input_errors.cpp)

@@ -1,0 +1,121 @@
+// Vehicle kinematics: limits, ground following on a ramp, refused collisions.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "oto/sim/vehicle.hpp"
+#include "test_meshes.hpp"
+
+namespace oto::sim {
+namespace {
+
+constexpr double kDt = 0.02;
+
+TriangleMesh open_floor() {
+  TriangleMesh m;
+  testing::add_quad(m, {-50, -50, 0}, {50, -50, 0}, {50, 50, 0}, {-50, 50, 0});
+  return m;
+}
+
+Path path_of(std::initializer_list<Eigen::Vector3d> pts) { return Path{pts}; }
+
+TEST(Vehicle, RespectsSpeedAccelerationAndYawRateLimits) {
+  const TriangleMesh m = open_floor();
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  const VehicleConfig cfg;
+  Vehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  v.set_path(path_of({{20, 0, 0}, {20, 15, 0}, {-10, 15, 0}, {-10, -20, 0}}));
+  double prev_speed = 0, prev_yaw = 0, max_speed = 0;
+  int steps = 0;
+  while (v.has_path() && steps < 20000) {
+    v.step(kDt);
+    const VehicleState& s = v.state();
+    EXPECT_LE(s.speed_mps, cfg.max_speed_mps + 1e-9);
+    EXPECT_LE(std::abs(s.speed_mps - prev_speed), cfg.max_accel_mps2 * kDt + 1e-9);
+    const double dyaw = std::remainder(s.pose.yaw_rad - prev_yaw, 2 * std::numbers::pi);
+    EXPECT_LE(std::abs(dyaw), cfg.max_yaw_rate_dps * std::numbers::pi / 180 * kDt + 1e-9);
+    max_speed = std::max(max_speed, s.speed_mps);
+    prev_speed = s.speed_mps;
+    prev_yaw = s.pose.yaw_rad;
+    ++steps;
+  }
+  EXPECT_FALSE(v.has_path());  // arrived
+  EXPECT_NEAR(v.state().pose.position_W.x(), -10, 0.3);
+  EXPECT_NEAR(v.state().pose.position_W.y(), -20, 0.3);
+  EXPECT_NEAR(max_speed, cfg.max_speed_mps, 1e-9);  // long legs reach full speed
+  EXPECT_EQ(v.refused_steps(), 0);
+}
+
+TEST(Vehicle, TurnsInPlaceWhenHeadingErrorIsLarge) {
+  const TriangleMesh m = open_floor();
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  v.set_path(path_of({{-10, 0, 0}}));  // straight behind
+  for (int i = 0; i < 40; ++i) v.step(kDt);  // 0.8 s at <= 90 deg/s: < 72 deg turned
+  EXPECT_NEAR(v.state().pose.position_W.x(), 0.0, 1e-12);
+  EXPECT_NEAR(v.state().pose.position_W.y(), 0.0, 1e-12);
+  EXPECT_GT(std::abs(v.state().pose.yaw_rad), 1.0);
+}
+
+TEST(Vehicle, DrivesUpARampByOneDeckHeight) {
+  const float rise = 3.5f, run = rise / 0.12f;  // 12 % grade, like the garage ramps
+  const TriangleMesh m = testing::ramp_world(rise, run);
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{5, 3, 0}, 0.0});
+  v.set_path(path_of({{10 + run + 5, 3, rise}}));
+  double max_z = 0;
+  for (int i = 0; i < 5000 && v.has_path(); ++i) {
+    v.step(kDt);
+    max_z = std::max(max_z, v.state().pose.position_W.z());
+  }
+  EXPECT_FALSE(v.has_path());
+  EXPECT_NEAR(v.state().pose.position_W.z(), rise, 1e-3);
+  EXPECT_LE(max_z, rise + 1e-3);
+  EXPECT_EQ(v.refused_steps(), 0);
+  // And back down.
+  v.set_path(path_of({{5, 3, 0}}));
+  for (int i = 0; i < 5000 && v.has_path(); ++i) v.step(kDt);
+  EXPECT_NEAR(v.state().pose.position_W.z(), 0.0, 1e-3);
+}
+
+TEST(Vehicle, RefusesAndCountsACollision) {
+  TriangleMesh m = open_floor();
+  testing::add_box(m, {5, -5, 0}, {5.2f, 5, 2});  // wall across the path
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  v.set_path(path_of({{10, 0, 0}}));
+  double max_x = 0;
+  for (int i = 0; i < 500; ++i) {
+    v.step(kDt);
+    max_x = std::max(max_x, v.state().pose.position_W.x());
+  }
+  EXPECT_TRUE(v.has_path());  // never arrives
+  EXPECT_LT(max_x, 5.0 - 0.3 + 1e-6);  // the body never enters the wall
+  EXPECT_GT(max_x, 5.0 - 0.3 - 0.05);  // but gets right up to it
+  EXPECT_GE(v.collision_events(), 1);
+  EXPECT_GT(v.refused_steps(), 1);
+  EXPECT_EQ(v.last_refusal(), Placement::kCollision);
+}
+
+TEST(Vehicle, RefusesToDriveOffALedge) {
+  TriangleMesh m;
+  testing::add_quad(m, {-10, -10, 2}, {5, -10, 2}, {5, 10, 2}, {-10, 10, 2});  // deck edge at x=5
+  testing::add_quad(m, {-10, -10, 0}, {30, -10, 0}, {30, 10, 0}, {-10, 10, 0});
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{0, 0, 2}, 0.0});
+  v.set_path(path_of({{10, 0, 0}}));
+  for (int i = 0; i < 500; ++i) v.step(kDt);
+  EXPECT_NEAR(v.state().pose.position_W.z(), 2.0, 1e-6);
+  EXPECT_LE(v.state().pose.position_W.x(), 5.0 + 0.05);
+  EXPECT_EQ(v.last_refusal(), Placement::kNoGround);
+}
+
+}  // namespace
+}  // namespace oto::sim
