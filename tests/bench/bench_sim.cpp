@@ -1,0 +1,90 @@
+// Simulator speed: ray casting throughput on a world mesh and the real-time
+// factor of a scripted drive (simulator alone, no planner mapping).
+//   build/bin/bench_sim [--benchmark_filter=...]   (worlds/maze.yaml by default;
+//   set OTO_BENCH_WORLD to another world YAML)
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <random>
+
+#include "oto/sim/route_driver.hpp"
+#include "oto/sim/scenario.hpp"
+
+namespace oto::sim {
+namespace {
+
+std::filesystem::path world_yaml() {
+  if (const char* w = std::getenv("OTO_BENCH_WORLD")) return w;
+  return std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "maze.yaml";
+}
+
+Scenario& scenario() {
+  static Scenario s(world_yaml(), RunConfig{});
+  return s;
+}
+
+// Sensor origins spread over the reachable ground (deterministic).
+std::vector<Eigen::Vector3d> origins(Scenario& s, size_t n) {
+  const GroundTruth& gt = s.ground_truth(std::filesystem::temp_directory_path() / "oto_bench_cache");
+  std::vector<Eigen::Vector3d> out;
+  std::mt19937_64 rng(1);
+  for (size_t i = 0; i < n; ++i) {
+    const auto& g = gt.reachable_ground_W[rng() % gt.reachable_ground_W.size()];
+    out.push_back(g.cast<double>() + Eigen::Vector3d(0, 0, 0.75));
+  }
+  return out;
+}
+
+void BM_LidarScanPackets(benchmark::State& state) {
+  Scenario& s = scenario();
+  const auto from = origins(s, 64);
+  std::vector<Eigen::Vector3f> dirs;
+  std::vector<float> t;
+  size_t i = 0, rays = 0;
+  for (auto _ : state) {
+    s.lidar().ranges(s.caster(), from[i++ % from.size()], 0.1 * i, dirs, t);
+    benchmark::DoNotOptimize(t.data());
+    rays += t.size();
+  }
+  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LidarScanPackets)->Unit(benchmark::kMillisecond);
+
+void BM_LidarScanSingleRays(benchmark::State& state) {
+  Scenario& s = scenario();
+  const auto from = origins(s, 64);
+  const auto& dirs = s.lidar().directions_S();
+  size_t i = 0, rays = 0;
+  for (auto _ : state) {
+    const Eigen::Vector3f o = from[i++ % from.size()].cast<float>();
+    float sum = 0;
+    for (const auto& d : dirs)
+      if (const auto h = s.caster().cast(o, d, 0.0f, 15.0f)) sum += h->t;
+    benchmark::DoNotOptimize(sum);
+    rays += dirs.size();
+  }
+  state.counters["rays_per_s"] = benchmark::Counter(static_cast<double>(rays), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_LidarScanSingleRays)->Unit(benchmark::kMillisecond);
+
+void BM_ScriptedDrive(benchmark::State& state) {
+  Scenario& s = scenario();
+  s.ground_truth(std::filesystem::temp_directory_path() / "oto_bench_cache");
+  const Path route = load_route_csv(s.spec().route_path);
+  double sim_s = 0, wall_s = 0;
+  for (auto _ : state) {
+    RouteDriver driver(route);
+    const RunResult r = run_simulation(s.sim_world(), s.config().vehicle, s.config().sim, driver, 1);
+    sim_s += r.sim_time_s;
+    wall_s += r.wall_time_s;
+  }
+  state.counters["real_time_factor"] = sim_s / wall_s;
+  state.counters["sim_s"] = sim_s / state.iterations();
+}
+BENCHMARK(BM_ScriptedDrive)->Unit(benchmark::kSecond)->Iterations(2);
+
+}  // namespace
+}  // namespace oto::sim
+
+BENCHMARK_MAIN();
