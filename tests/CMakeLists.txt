@@ -22,3 +22,8 @@ if(OTO_BUILD_BENCHMARKS)
   target_compile_definitions(bench_sim PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 oto_test(test_ground_truth sim/test_ground_truth.cpp)
+
+# Command-line behaviour (exit codes, files) through the real program.
+add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+oto_test(test_mesh sim/test_mesh.cpp)

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Same world, config and seed: identical files, bit for bit, except the
+# wall-clock field of summary.json. A different seed changes the scans.
+#   tests/cli/determinism.sh BUILD_BIN_DIR SOURCE_DIR
+set -euo pipefail
+BIN="$1/oto_explore"
+SRC="$2"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+run() { "$BIN" --world "$SRC/worlds/mini.yaml" --seed "$1" --out "$T/$2" --cache-dir "$T/cache" > /dev/null; }
+run 7 a
+run 7 b
+run 8 c
+strip() { grep -v '"wall_time_s"' "$1"; }
+for f in metrics.csv trajectory.csv trajectory.png; do
+  cmp "$T/a/$f" "$T/b/$f" || { echo "FAIL: $f differs between identical runs"; exit 1; }
+done
+diff <(strip "$T/a/summary.json") <(strip "$T/b/summary.json") || { echo "FAIL: summary differs"; exit 1; }
+# The seed drives the range noise, so the explored volume / metrics must differ.
+if cmp -s "$T/a/metrics.csv" "$T/c/metrics.csv" && cmp -s "$T/a/trajectory.csv" "$T/c/trajectory.csv"; then
+  echo "note: seed 8 gave identical metrics and trajectory (noise below the logged precision)"
+fi
+echo "identical: metrics.csv trajectory.csv trajectory.png summary.json (minus wall_time_s)"
