@@ -27,3 +27,7 @@ oto_test(test_ground_truth sim/test_ground_truth.cpp)
 add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 oto_test(test_mesh sim/test_mesh.cpp)
+
+add_executable(test_render sim/test_render.cpp)
+target_link_libraries(test_render PRIVATE oto_render PNG::PNG GTest::gtest_main oto_warnings)
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)

@@ -11,6 +11,7 @@
 
 #include "app_common.hpp"
 #include "oto/sim/errors.hpp"
+#include "oto/sim/render.hpp"
 #include "oto/sim/route_driver.hpp"
 #include "oto/sim/run_output.hpp"
 #include "oto/sim/scenario.hpp"

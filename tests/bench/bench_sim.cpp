@@ -43,7 +43,8 @@ void BM_LidarScanPackets(benchmark::State& state) {
   std::vector<float> t;
   size_t i = 0, rays = 0;
   for (auto _ : state) {
-    s.lidar().ranges(s.caster(), from[i++ % from.size()], 0.1 * i, dirs, t);
+    s.lidar().ranges(s.caster(), from[i % from.size()], 0.1 * static_cast<double>(i), dirs, t);
+    ++i;
     benchmark::DoNotOptimize(t.data());
     rays += t.size();
   }
