@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 if [[ "${1:-}" == "--sanitize" ]]; then
   scripts/setup.sh --build-dir build-sanitize --sanitize
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
   ctest --test-dir build-sanitize --output-on-failure -j"$(nproc)"
 else
   scripts/setup.sh

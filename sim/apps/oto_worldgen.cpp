@@ -133,9 +133,10 @@ void generate(const std::string& name, uint64_t seed, const fs::path& dir) {
     write_route(extra.waypoints_W, dir / (name + "." + extra.name + ".route.csv"));
   const Eigen::AlignedBox3f box = mesh.bounds();
   const Eigen::Vector3f size = box.sizes();
-  std::printf("%s: %zu triangles, %zu solids, size %.1f x %.1f x %.1f m, route %.1f m (%zu waypoints)\n",
-              name.c_str(), mesh.num_triangles(), world.builder.solids().size(), size.x(),
-              size.y(), size.z(), oto::sim::route_length_m(world.route_W), world.route_W.size());
+  std::printf(
+      "%s: %zu triangles, %zu solids, size %.1f x %.1f x %.1f m, route %.1f m (%zu waypoints)\n",
+      name.c_str(), mesh.num_triangles(), world.builder.solids().size(), size.x(), size.y(),
+      size.z(), oto::sim::route_length_m(world.route_W), world.route_W.size());
 }
 
 }  // namespace
@@ -151,7 +152,8 @@ int main(int argc, char** argv) {
   try {
     std::error_code ec;
     fs::create_directories(args.out, ec);
-    if (ec) throw oto::sim::InputError(args.out.string(), "", "cannot create directory: " + ec.message());
+    if (ec)
+      throw oto::sim::InputError(args.out.string(), "", "cannot create directory: " + ec.message());
     const std::vector<std::string> worlds =
         args.world == "all" ? oto::sim::world_names() : std::vector<std::string>{args.world};
     for (const auto& name : worlds) generate(name, args.seed, args.out);

@@ -89,9 +89,12 @@ void Vehicle::advance_projection() {
   };
   while (segment_ + 2 < w.size()) {
     const double t = project(p, xy(w[segment_]), xy(w[segment_ + 1]));
-    // Move on when past the segment's end or when the next segment is strictly
-    // closer (never jump over a stretch that doubles back).
-    if (t >= 1.0 || dist(segment_ + 1) < dist(segment_) - 1e-9) {
+    // Move on when past the segment's end, close to its end vertex (a path
+    // that reverses onto itself would otherwise keep the carrot flipping
+    // around that vertex), or when the next segment is strictly closer (never
+    // jump over a stretch that doubles back).
+    const bool near_end = (xy(w[segment_ + 1]) - p).norm() < 0.5 * config_.lookahead_m;
+    if (t >= 1.0 || near_end || dist(segment_ + 1) < dist(segment_) - 1e-9) {
       ++segment_;
     } else {
       break;

@@ -22,7 +22,7 @@ bounds:
   min_m: [-1, -1, -1]
   max_m: [31, 21, 4]
 route: mini.route.csv
-$4
+${4:-}
 YAML
 }
 START=$(grep -A1 '^start:' "$SRC/worlds/mini.yaml" | sed -n 's/.*position_m: *//p')

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Same world, config and seed: identical files, bit for bit, except the
-# wall-clock field of summary.json. A different seed changes the scans.
+# wall-clock fields (summary.json's wall_time_s, metrics.csv's planner_ms).
 #   tests/cli/determinism.sh BUILD_BIN_DIR SOURCE_DIR
 set -euo pipefail
 BIN="$1/oto_explore"
@@ -12,7 +12,9 @@ run 7 a
 run 7 b
 run 8 c
 strip() { grep -v '"wall_time_s"' "$1"; }
-for f in metrics.csv trajectory.csv trajectory.png; do
+diff <(cut -d, -f1-4 "$T/a/metrics.csv") <(cut -d, -f1-4 "$T/b/metrics.csv") > /dev/null \
+  || { echo "FAIL: metrics.csv differs between identical runs"; exit 1; }
+for f in trajectory.csv trajectory.png; do
   cmp "$T/a/$f" "$T/b/$f" || { echo "FAIL: $f differs between identical runs"; exit 1; }
 done
 diff <(strip "$T/a/summary.json") <(strip "$T/b/summary.json") || { echo "FAIL: summary differs"; exit 1; }
@@ -20,4 +22,4 @@ diff <(strip "$T/a/summary.json") <(strip "$T/b/summary.json") || { echo "FAIL: 
 if cmp -s "$T/a/metrics.csv" "$T/c/metrics.csv" && cmp -s "$T/a/trajectory.csv" "$T/c/trajectory.csv"; then
   echo "note: seed 8 gave identical metrics and trajectory (noise below the logged precision)"
 fi
-echo "identical: metrics.csv trajectory.csv trajectory.png summary.json (minus wall_time_s)"
+echo "identical: metrics.csv (minus planner_ms) trajectory.csv trajectory.png summary.json (minus wall_time_s)"

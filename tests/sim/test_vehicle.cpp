@@ -119,3 +119,26 @@ TEST(Vehicle, RefusesToDriveOffALedge) {
 
 }  // namespace
 }  // namespace oto::sim
+
+namespace oto::sim {
+namespace {
+
+TEST(Vehicle, FollowsAPathThatReversesOntoItself) {
+  const TriangleMesh m = open_floor();
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  // Out to a dead end and back along the same line, then on to another point.
+  v.set_path(path_of({{10, 0, 0}, {0, 0, 0}, {0, 5, 0}}));
+  double max_x = 0;
+  for (int i = 0; i < 5000 && v.has_path(); ++i) {
+    v.step(kDt);
+    max_x = std::max(max_x, v.state().pose.position_W.x());
+  }
+  EXPECT_FALSE(v.has_path());
+  EXPECT_GT(max_x, 9.5);  // really went to the dead end
+  EXPECT_NEAR(v.state().pose.position_W.y(), 5.0, 0.3);
+}
+
+}  // namespace
+}  // namespace oto::sim
