@@ -8,8 +8,23 @@ target_link_libraries(oto_types INTERFACE Eigen3::Eigen)
 
 add_library(oto_planner
   src/occupancy_map.cpp
+  src/atsp.cpp
+  src/atsp_exact.cpp
+  src/atsp_local_search.cpp
+  src/tsplib.cpp
+  src/frontier.cpp
+  src/traversability.cpp
+  src/graph_search.cpp
+  src/line_of_sight.cpp
+  src/surface_coverage.cpp
+  src/viewpoints.cpp
+  src/viewpoint_selection.cpp
+  src/roadmap.cpp
+  src/subspaces.cpp
+  src/exploration_planner.cpp
 )
 target_include_directories(oto_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(oto_planner SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(oto_planner PUBLIC oto_types Eigen3::Eigen octomap PRIVATE oto_warnings
   pcl_common pcl_kdtree pcl_search pcl_features pcl_sample_consensus pcl_segmentation pcl_filters)
+include(${CMAKE_CURRENT_SOURCE_DIR}/tsp.cmake)

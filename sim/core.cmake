@@ -21,7 +21,7 @@ target_link_libraries(oto_sim PUBLIC oto_sim_mesh oto_types Eigen3::Eigen Thread
   PRIVATE embree yaml-cpp oto_warnings)
 
 add_executable(oto_explore apps/oto_explore.cpp)
-target_link_libraries(oto_explore PRIVATE oto_sim oto_render oto_warnings)
+target_link_libraries(oto_explore PRIVATE oto_sim oto_render oto_planner oto_warnings)
 
 add_executable(oto_groundtruth apps/oto_groundtruth.cpp)
 target_link_libraries(oto_groundtruth PRIVATE oto_sim oto_warnings)

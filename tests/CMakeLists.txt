@@ -10,6 +10,17 @@ function(oto_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Planner tests link the planner library only: no simulator code, no Embree.
+function(oto_planner_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE oto_planner GTest::gtest_main oto_warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/planner)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+oto_planner_test(test_map_frontier planner/test_map_frontier.cpp)
+oto_planner_test(test_traversability planner/test_traversability.cpp)
+
 oto_test(test_raycaster sim/test_raycaster.cpp)
 oto_test(test_lidar sim/test_lidar.cpp)
 oto_test(test_vehicle sim/test_vehicle.cpp)
@@ -33,3 +44,4 @@ target_link_libraries(test_render PRIVATE oto_render PNG::PNG GTest::gtest_main 
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
 oto_test(test_worlds sim/test_worlds.cpp)
 add_test(NAME cli_worldgen COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/worldgen.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+include(${CMAKE_CURRENT_SOURCE_DIR}/planner/tsp.cmake)

@@ -2,59 +2,116 @@
 
 #include <octomap/OcTree.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace oto::planner {
 
 void OccupancyMap::Config::validate() const {
-  if (!(resolution_m >= 0.02 && resolution_m <= 5.0))
-    throw std::invalid_argument("resolution_m: must be in [0.02, 5]");
+  if (!(resolution_m >= 0.05 && resolution_m <= 5.0))
+    throw std::invalid_argument("resolution_m: must be in [0.05, 5]");
+  if (!(std::abs(z_shift_m) <= resolution_m)) throw std::invalid_argument("z_shift_m: must be within one resolution");
   if (!(max_range_m > 0.0)) throw std::invalid_argument("max_range_m: must be > 0");
   if (!(prob_hit > 0.5 && prob_hit < 1.0)) throw std::invalid_argument("prob_hit: must be in (0.5, 1)");
   if (!(prob_miss > 0.0 && prob_miss < 0.5)) throw std::invalid_argument("prob_miss: must be in (0, 0.5)");
+  if (bounds_W.isEmpty() || (bounds_W.sizes().array() <= 0).any())
+    throw std::invalid_argument("bounds_W: must be a non-empty box");
+  const Eigen::Vector3d cells = bounds_W.sizes() / resolution_m;
+  if (cells.prod() > 4e8) throw std::invalid_argument("bounds_W: dense grid would exceed 4e8 cells");
 }
 
-OccupancyMap::OccupancyMap(const Config& config) : config_(config) {
+double OccupancyMap::z_shift_for_ground(double ground_z_W, double resolution_m) {
+  const double frac = ground_z_W / resolution_m - std::floor(ground_z_W / resolution_m);
+  return (0.5 - frac) * resolution_m;
+}
+
+OccupancyMap::OccupancyMap(const Config& config)
+    : config_(config), shift_M_W_(0.0, 0.0, config.z_shift_m) {
   config_.validate();
   tree_ = std::make_unique<octomap::OcTree>(config_.resolution_m);
   tree_->setProbHit(config_.prob_hit);
   tree_->setProbMiss(config_.prob_miss);
   tree_->enableChangeDetection(true);
+  grid_ = VoxelGrid(Eigen::AlignedBox3d(config_.bounds_W.min() + shift_M_W_, config_.bounds_W.max() + shift_M_W_),
+                    config_.resolution_m);
+  cells_.assign(grid_.size(), static_cast<uint8_t>(CellState::kUnknown));
+  hit_.assign(grid_.size(), 0);
 }
 
 OccupancyMap::~OccupancyMap() = default;
 
-std::vector<Eigen::Vector3d> OccupancyMap::insert(const Scan& scan) {
+void OccupancyMap::mark_footprint(const Eigen::Vector3d& base_W, double radius_m, double height_m) {
+  const auto c = local_W(base_W);
+  const auto r = static_cast<int64_t>(std::ceil(radius_m / config_.resolution_m));
+  const auto h = static_cast<int64_t>(std::ceil(height_m / config_.resolution_m));
+  for (int64_t dy = -r; dy <= r; ++dy)
+    for (int64_t dx = -r; dx <= r; ++dx) {
+      if ((dx * dx + dy * dy) * config_.resolution_m * config_.resolution_m > radius_m * radius_m) continue;
+      for (int64_t dz = 0; dz <= h; ++dz) {
+        if (!grid_.contains_local(c.x() + dx, c.y() + dy, c.z() + dz)) continue;
+        const size_t idx = grid_.index_of_local(c.x() + dx, c.y() + dy, c.z() + dz);
+        if (cells_[idx] != static_cast<uint8_t>(CellState::kUnknown)) continue;
+        cells_[idx] = static_cast<uint8_t>(dz == 0 ? CellState::kOccupied : CellState::kFree);
+        if (dz == 0) hit_[idx] = 1;
+        ++known_;
+        pending_.push_back(idx);
+      }
+    }
+}
+
+const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
   octomap::Pointcloud cloud;
   cloud.reserve(scan.points_W.size() + scan.no_return_dirs_W.size());
-  for (const auto& p : scan.points_W) cloud.push_back(p.x(), p.y(), p.z());
+  const Eigen::Vector3f shift = shift_M_W_.cast<float>();
+  for (const auto& p_W : scan.points_W) {
+    const Eigen::Vector3f p = p_W + shift;
+    cloud.push_back(p.x(), p.y(), p.z());
+  }
   // A no-return ray clears space up to max range: OctoMap inserts points
   // beyond maxrange as free-only rays truncated at maxrange.
-  const Eigen::Vector3f o = scan.origin_W.cast<float>();
-  const float beyond = static_cast<float>(config_.max_range_m) + 2.0f * static_cast<float>(config_.resolution_m);
+  const Eigen::Vector3f o = (scan.origin_W + shift_M_W_).cast<float>();
+  const auto beyond = static_cast<float>(config_.max_range_m + 2.0 * config_.resolution_m);
   for (const auto& d : scan.no_return_dirs_W) {
     const Eigen::Vector3f p = o + d * beyond;
     cloud.push_back(p.x(), p.y(), p.z());
   }
   const octomap::point3d origin(o.x(), o.y(), o.z());
   tree_->insertPointCloud(cloud, origin, config_.max_range_m, /*lazy_eval=*/false, /*discretize=*/true);
-  std::vector<Eigen::Vector3d> changed;
-  changed.reserve(tree_->numChangesDetected());
+
+  // Mirror the changes into the dense grid; report only real state changes
+  // (OctoMap also reports occupancy updates that did not cross the threshold).
+  changed_.swap(pending_);
+  pending_.clear();
+  auto set = [&](size_t idx, CellState now) {
+    uint8_t& cell = cells_[idx];
+    if (cell == static_cast<uint8_t>(now)) return;
+    if (cell == static_cast<uint8_t>(CellState::kUnknown)) ++known_;
+    cell = static_cast<uint8_t>(now);
+    changed_.push_back(idx);
+  };
+  for (const auto& p_W : scan.points_W) {
+    const auto idx = index_W(p_W.cast<double>());
+    if (!idx || hit_[*idx]) continue;
+    hit_[*idx] = 1;
+    set(*idx, CellState::kOccupied);
+  }
   for (auto it = tree_->changedKeysBegin(); it != tree_->changedKeysEnd(); ++it) {
     const octomap::point3d c = tree_->keyToCoord(it->first);
-    changed.emplace_back(c.x(), c.y(), c.z());
+    const auto idx = grid_.index(Eigen::Vector3f(c.x(), c.y(), c.z()));
+    if (!idx || hit_[*idx]) continue;
+    const octomap::OcTreeNode* node = tree_->search(it->first);
+    set(*idx, node == nullptr                 ? CellState::kUnknown
+              : tree_->isNodeOccupied(node) ? CellState::kOccupied
+                                            : CellState::kFree);
   }
   tree_->resetChangeDetection();
-  return changed;
+  return changed_;
 }
 
 CellState OccupancyMap::state(const Eigen::Vector3d& p_W) const {
-  const octomap::OcTreeNode* node = tree_->search(p_W.x(), p_W.y(), p_W.z());
-  if (node == nullptr) return CellState::kUnknown;
-  return tree_->isNodeOccupied(node) ? CellState::kOccupied : CellState::kFree;
+  const auto idx = index_W(p_W);
+  return idx ? static_cast<CellState>(cells_[*idx]) : CellState::kUnknown;
 }
-
-size_t OccupancyMap::num_known_cells() const { return tree_->getNumLeafNodes(); }
 
 void OccupancyMap::save(const std::string& path) const {
   if (!tree_->writeBinaryConst(path)) throw std::runtime_error(path + ": cannot write OctoMap file");

@@ -9,7 +9,11 @@
 #include <iostream>
 #include <vector>
 
+#include <algorithm>
+#include <memory>
+
 #include "app_common.hpp"
+#include "planner_driver.hpp"
 #include "oto/sim/errors.hpp"
 #include "oto/sim/render.hpp"
 #include "oto/sim/route_driver.hpp"
@@ -29,11 +33,13 @@ struct Args {
   std::vector<std::filesystem::path> configs;
   std::filesystem::path cache_dir = apps::default_cache_dir();
   bool render = true;
+  std::filesystem::path save_map;
 };
 
 const char* kUsage =
     "usage: oto_explore --world FILE.yaml --out DIR [--method route] [--route FILE.csv]\n"
-    "                   [--seed N] [--config FILE.yaml]... [--cache-dir DIR] [--no-render]\n";
+    "                   [--seed N] [--config FILE.yaml]... [--cache-dir DIR] [--no-render]\n"
+    "                   [--save-map FILE.bt]\n";
 
 Args parse(int argc, char** argv) {
   Args a;
@@ -51,6 +57,7 @@ Args parse(int argc, char** argv) {
     else if (flag == "--config") a.configs.emplace_back(value());
     else if (flag == "--cache-dir") a.cache_dir = value();
     else if (flag == "--no-render") a.render = false;
+    else if (flag == "--save-map") a.save_map = value();
     else if (flag == "--help" || flag == "-h") {
       std::cout << kUsage;
       std::exit(0);
@@ -58,7 +65,8 @@ Args parse(int argc, char** argv) {
   }
   if (a.world.empty()) throw apps::UsageError("--world is required");
   if (a.out.empty()) throw apps::UsageError("--out is required");
-  if (a.method != "route") throw apps::UsageError("--method: unknown method '" + a.method + "' (available: route)");
+  if (a.method != "route" && a.method != "tare")
+    throw apps::UsageError("--method: unknown method '" + a.method + "' (available: route, tare)");
   return a;
 }
 
@@ -74,19 +82,83 @@ void render(const sim::Scenario& scenario, const sim::RunResult& result, const s
   if (scene.multi_level) sim::render_oblique(scene, config, out.staging() / "trajectory_oblique.png");
 }
 
+// Planner parameters for a world (TARE's published settings where they exist).
+planner::ExplorationConfig planner_config(const sim::Scenario& scenario, uint64_t seed) {
+  planner::ExplorationConfig c;
+  const auto& spec = scenario.spec();
+  const auto& body = scenario.config().vehicle.body;
+  const auto& lidar = scenario.config().lidar;
+  c.map.bounds_W = spec.bounds_W;
+  c.map.max_range_m = lidar.max_range_m;
+  c.traversability.footprint_radius_m = body.footprint_radius_m;
+  c.traversability.body_height_m = body.height_m;
+  c.viewpoints.sensor_height_m = lidar.sensor_height_m;
+  c.viewpoints.vertical_fov_half_deg = std::min(std::abs(lidar.vertical_min_deg), std::abs(lidar.vertical_max_deg));
+  if (spec.multi_level) {  // TARE garage: 40 x 40 viewpoints at 1.2 m, coverage 12 m
+    c.viewpoints.horizon_size_m = 48.0;
+    c.viewpoints.lattice_resolution_m = 1.2;
+    c.coverage.coverage_range_m = 12.0;
+    c.subspaces.cell_size_m = 48.0 / 5.0;
+    c.subspaces.cell_height_m = 3.5;
+  } else {  // TARE indoor: 50 x 50 viewpoints at 0.6 m, coverage 7.5 m
+    c.viewpoints.horizon_size_m = 30.0;
+    c.viewpoints.lattice_resolution_m = 0.6;
+    c.coverage.coverage_range_m = 7.5;
+    c.subspaces.cell_size_m = 30.0 / 5.0;
+    c.subspaces.cell_height_m = spec.bounds_W.sizes().z() + 1.0;
+  }
+  c.frontier_window_m = 2.0 * c.viewpoints.horizon_size_m;
+  c.seed = seed;
+  c.atsp.seed = seed;
+  return c;
+}
+
+std::string cycles_csv(const std::vector<apps::CycleRecord>& cycles) {
+  std::string text = "t_s,mode,frontiers_ms,viewpoints_ms,selection_ms,global_ms,paths_ms,total_ms,"
+                     "frontier_cells,candidates,selected,exploring_subspaces\n";
+  char line[256];
+  for (const auto& c : cycles) {
+    std::snprintf(line, sizeof(line), "%.1f,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%zu,%zu,%zu,%zu\n", c.t_s,
+                  c.mode.c_str(), c.times.frontiers_ms, c.times.viewpoints_ms, c.times.selection_ms,
+                  c.times.global_ms, c.times.paths_ms, c.times.total_ms, c.frontier_cells, c.candidates,
+                  c.selected, c.exploring);
+    text += line;
+  }
+  return text;
+}
+
+sim::JsonObject median_p95(std::vector<double> v) {
+  sim::JsonObject j;
+  if (v.empty()) return j.add("median", 0.0, 3).add("p95", 0.0, 3);
+  std::sort(v.begin(), v.end());
+  j.add("median", v[v.size() / 2], 3).add("p95", v[std::min(v.size() - 1, v.size() * 95 / 100)], 3);
+  return j;
+}
+
 int run(const Args& args) {
   // Everything that can be wrong with the input is checked before any output exists.
   const sim::RunConfig config = sim::load_run_config(args.configs);
   sim::Scenario scenario(args.world, config);
-  const auto route_file = args.route.empty() ? scenario.spec().route_path : args.route;
-  if (route_file.empty())
-    throw sim::InputError(args.world.string(), "route", "world has no route and --route was not given");
-  const Path route = sim::load_route_csv(route_file);
+  Path route;
+  if (args.method == "route") {
+    const auto route_file = args.route.empty() ? scenario.spec().route_path : args.route;
+    if (route_file.empty())
+      throw sim::InputError(args.world.string(), "route", "world has no route and --route was not given");
+    route = sim::load_route_csv(route_file);
+  }
 
   const sim::GroundTruth& gt = scenario.ground_truth(args.cache_dir);
-  sim::RouteDriver driver(route);
+  std::unique_ptr<sim::Driver> driver;
+  apps::PlannerDriver* planner_driver = nullptr;
+  if (args.method == "route") {
+    driver = std::make_unique<sim::RouteDriver>(route);
+  } else {
+    auto p = std::make_unique<apps::PlannerDriver>(planner_config(scenario, args.seed), scenario.start());
+    planner_driver = p.get();
+    driver = std::move(p);
+  }
   const sim::RunResult result =
-      sim::run_simulation(scenario.sim_world(), config.vehicle, config.sim, driver, args.seed);
+      sim::run_simulation(scenario.sim_world(), config.vehicle, config.sim, *driver, args.seed);
 
   sim::RunOutput out(args.out);
   out.write_metrics(result);
@@ -97,8 +169,20 @@ int run(const Args& args) {
       .add("reachable_area_m2", gt.reachable_area_m2(), 2)
       .add("view_poses", static_cast<uint64_t>(gt.num_view_poses));
   summary.add("ground_truth", truth);
+  if (planner_driver) {
+    std::vector<double> total, frontier;
+    for (const auto& c : planner_driver->cycles()) {
+      total.push_back(c.times.total_ms);
+      frontier.push_back(c.times.frontiers_ms);
+    }
+    summary.add("planner_cycles", static_cast<uint64_t>(total.size()))
+        .add("planner_ms", median_p95(total))
+        .add("frontier_ms", median_p95(frontier));
+    out.write_text("planner_cycles.csv", cycles_csv(planner_driver->cycles()));
+  }
   out.write_text("summary.json", summary.str() + "\n");
   if (args.render) render(scenario, result, out);
+  if (planner_driver && !args.save_map.empty()) planner_driver->planner().map().save(args.save_map.string());
   out.commit();
   std::printf("%s %s seed %llu: %s, %.1f s, %.1f m, coverage %.4f, %d collisions -> %s\n",
               scenario.spec().name.c_str(), args.method.c_str(),

@@ -3,6 +3,7 @@
 // images for inspection; otherwise they go to a temporary directory.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <png.h>
 
 #include <cmath>
@@ -95,7 +96,8 @@ class RenderTest : public ::testing::Test {
       keep_ = true;
     } else {
       dir_ = fs::path(::testing::TempDir()) /
-             ("oto_render_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+             ("oto_render_" + std::to_string(::getpid()) + "_" +
+              std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     }
     fs::create_directories(dir_);
   }

@@ -1,13 +1,23 @@
 #pragma once
-// The robot's own occupancy map (OctoMap), built from scans only. Reports the
-// cells each scan changed, which is what selective frontier updating feeds on.
+// The robot's own occupancy map, built from scans only: an OctoMap for the
+// probabilistic fusion (and .bt export), mirrored into a dense grid over the
+// exploration bounds for fast queries. Each insertion reports the cells that
+// changed state, which is what selective frontier updating feeds on.
+//
+// In the dense grid a cell that ever held a return stays occupied ("sticky
+// hits"): the worlds are static and returns are accurate to centimetres,
+// while a 16-beam LiDAR's grazing rays cross the top of floor cells many
+// times per hit; with plain log-odds those misses erase floors and decks.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "oto/types/scan.hpp"
+#include "oto/types/voxel_grid.hpp"
 
 namespace octomap {
 class OcTree;
@@ -15,7 +25,7 @@ class OcTree;
 
 namespace oto::planner {
 
-enum class CellState { kUnknown, kFree, kOccupied };
+enum class CellState : uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
 
 class OccupancyMap {
  public:
@@ -24,6 +34,12 @@ class OccupancyMap {
     double max_range_m = 15.0;  // free space is cleared up to here along no-return rays
     double prob_hit = 0.7;
     double prob_miss = 0.4;
+    Eigen::AlignedBox3d bounds_W{Eigen::Vector3d(-50, -50, -2), Eigen::Vector3d(50, 50, 5)};
+    // Map frame M = W shifted up by this much. Cells are aligned to multiples
+    // of the resolution in M; shifting puts the start's ground plane in the
+    // middle of a cell layer instead of on a cell boundary, where range
+    // noise would split the floor over two layers. See z_shift_for_ground().
+    double z_shift_m = 0.0;
     void validate() const;  // throws std::invalid_argument naming the field
   };
 
@@ -32,20 +48,50 @@ class OccupancyMap {
   OccupancyMap(const OccupancyMap&) = delete;
   OccupancyMap& operator=(const OccupancyMap&) = delete;
 
-  // Integrates a scan; returns the centres of the cells that changed state
-  // (unknown -> known, or free <-> occupied) during this insertion.
-  std::vector<Eigen::Vector3d> insert(const Scan& scan);
+  // Integrates a scan; returns the dense-grid indices of the cells inside the
+  // bounds that changed state (unknown -> known, or free <-> occupied).
+  const std::vector<size_t>& insert(const Scan& scan);
 
+  // The robot knows it stands on ground: the cells under its footprint are
+  // floor and the cells of its body free. Keeps the floor under and behind the
+  // vehicle known although the LiDAR never sees it (its blind zone). Changes
+  // are reported with the next insert's.
+  void mark_footprint(const Eigen::Vector3d& base_W, double radius_m, double height_m);
+
+  // Shift that puts a ground plane at height ground_z_W mid-layer.
+  static double z_shift_for_ground(double ground_z_W, double resolution_m);
+
+  // The dense grid is indexed in the map frame M; convert with these.
+  const VoxelGrid& grid() const { return grid_; }
+  Eigen::Vector3d center_W(size_t index) const { return grid_.center(index) - shift_M_W_; }
+  std::optional<size_t> index_W(const Eigen::Vector3d& p_W) const {
+    return grid_.index((p_W + shift_M_W_).cast<float>());
+  }
+  Eigen::Matrix<int64_t, 3, 1> local_W(const Eigen::Vector3d& p_W) const {
+    return grid_.key((p_W + shift_M_W_).cast<float>()) - grid_.first();
+  }
+  CellState state(size_t index) const { return static_cast<CellState>(cells_[index]); }
   CellState state(const Eigen::Vector3d& p_W) const;
+  CellState state_local(int64_t x, int64_t y, int64_t z) const {
+    return grid_.contains_local(x, y, z) ? static_cast<CellState>(cells_[grid_.index_of_local(x, y, z)])
+                                         : CellState::kUnknown;
+  }
   double resolution_m() const { return config_.resolution_m; }
-  size_t num_known_cells() const;
-  // Writes the map as an OctoMap binary (.bt) file; throws std::runtime_error on failure.
+  size_t num_known_cells() const { return known_; }
+  // Writes the OctoMap as a binary (.bt) file; throws std::runtime_error on failure.
   void save(const std::string& path) const;
   const octomap::OcTree& tree() const { return *tree_; }
 
  private:
   Config config_;
   std::unique_ptr<octomap::OcTree> tree_;
+  Eigen::Vector3d shift_M_W_;  // p_M = p_W + shift_M_W_
+  VoxelGrid grid_;
+  std::vector<uint8_t> cells_;  // CellState per grid cell
+  std::vector<uint8_t> hit_;    // 1 once a return landed in the cell
+  std::vector<size_t> changed_;
+  std::vector<size_t> pending_;  // footprint changes not yet reported
+  size_t known_ = 0;
 };
 
 }  // namespace oto::planner

@@ -10,7 +10,7 @@
 
 #include "oto/sim/lidar.hpp"
 #include "oto/sim/terrain.hpp"
-#include "oto/sim/voxel_grid.hpp"
+#include "oto/types/voxel_grid.hpp"
 
 namespace oto::sim {
 

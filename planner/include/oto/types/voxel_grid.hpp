@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <optional>
 
-namespace oto::sim {
+namespace oto {
 
 class VoxelGrid {
  public:
@@ -41,6 +41,17 @@ class VoxelGrid {
     if ((l.array() < 0).any() || (l.array() >= dims_.array()).any()) return std::nullopt;
     return static_cast<size_t>((l.z() * dims_.y() + l.y()) * dims_.x() + l.x());
   }
+  // Local (0-based) coordinates of a grid index, and back.
+  Eigen::Matrix<int64_t, 3, 1> local(size_t index) const {
+    const auto i = static_cast<int64_t>(index);
+    return {i % dims_.x(), (i / dims_.x()) % dims_.y(), i / (dims_.x() * dims_.y())};
+  }
+  bool contains_local(int64_t x, int64_t y, int64_t z) const {
+    return x >= 0 && y >= 0 && z >= 0 && x < dims_.x() && y < dims_.y() && z < dims_.z();
+  }
+  size_t index_of_local(int64_t x, int64_t y, int64_t z) const {
+    return static_cast<size_t>((z * dims_.y() + y) * dims_.x() + x);
+  }
   Eigen::Vector3d center(size_t index) const {
     const auto i = static_cast<int64_t>(index);
     const int64_t x = i % dims_.x(), y = (i / dims_.x()) % dims_.y(), z = i / (dims_.x() * dims_.y());
@@ -53,4 +64,4 @@ class VoxelGrid {
   Eigen::Matrix<int64_t, 3, 1> dims_{0, 0, 0};
 };
 
-}  // namespace oto::sim
+}  // namespace oto

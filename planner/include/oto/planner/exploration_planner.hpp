@@ -1,0 +1,87 @@
+#pragma once
+// The hierarchical exploration planner (TARE's structure): a local horizon of
+// viewpoints covered by an ATSP tour, a global tour over exploring subspaces
+// priced on the roadmap of visited poses, joined into one path for the
+// vehicle. Fed only with scans and the robot's own pose.
+
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "oto/planner/atsp.hpp"
+#include "oto/planner/frontier.hpp"
+#include "oto/planner/graph_search.hpp"
+#include "oto/planner/occupancy_map.hpp"
+#include "oto/planner/roadmap.hpp"
+#include "oto/planner/subspaces.hpp"
+#include "oto/planner/surface_coverage.hpp"
+#include "oto/planner/traversability.hpp"
+#include "oto/planner/viewpoint_selection.hpp"
+#include "oto/planner/viewpoints.hpp"
+#include "oto/types/pose.hpp"
+#include "oto/types/scan.hpp"
+
+namespace oto::planner {
+
+struct ExplorationConfig {
+  OccupancyMap::Config map;
+  TraversabilityMap::Config traversability;
+  SurfaceCoverage::Config coverage;
+  ViewpointConfig viewpoints;
+  SelectionConfig selection;
+  Subspaces::Config subspaces;
+  Roadmap::Config roadmap;
+  AtspSolver::Config atsp;
+  double frontier_window_m = 60.0;    // full-map frontier detection window (TARE: rolling grid)
+  int frontier_cluster_min_cells = 8;
+  uint64_t seed = 1;
+  void validate() const;
+};
+
+enum class PlanStatus { kExploring, kDone, kStuck };
+
+struct StageTimes {
+  double frontiers_ms = 0, viewpoints_ms = 0, selection_ms = 0, global_ms = 0, paths_ms = 0, total_ms = 0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kExploring;
+  Path path;                 // empty: keep going / stop
+  StageTimes times;
+  size_t frontier_cells = 0;
+  size_t viewpoint_candidates = 0;
+  size_t selected_viewpoints = 0;
+  size_t exploring_subspaces = 0;
+  std::string mode;          // "local", "global", "done", "stuck"
+};
+
+class ExplorationPlanner {
+ public:
+  ExplorationPlanner(const ExplorationConfig& config, const Pose2_5& start);
+
+  void add_scan(const Scan& scan);
+  PlanResult plan(const Pose2_5& robot, double t_s);
+
+  const OccupancyMap& map() const { return map_; }
+  const std::vector<size_t>& frontier_cells() const { return frontiers_; }
+
+ private:
+  void update_frontiers(const Eigen::Vector3d& robot_W);
+  std::optional<Path> path_through(const std::vector<size_t>& floor_cells) const;
+  Path smooth(const std::vector<size_t>& cells) const;
+
+  ExplorationConfig config_;
+  OccupancyMap map_;
+  TraversabilityMap trav_;
+  SurfaceCoverage coverage_;
+  Subspaces subspaces_;
+  Roadmap roadmap_;
+  AtspSolver solver_;
+  std::mt19937_64 rng_;
+  std::vector<size_t> frontiers_;  // sorted grid indices
+  int stuck_cycles_ = 0;
+};
+
+}  // namespace oto::planner

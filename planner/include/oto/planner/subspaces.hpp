@@ -1,0 +1,60 @@
+#pragma once
+// TARE's global representation: the exploration bounds cut into subspaces
+// (a grid of cells), each unseen, exploring or covered. Cells under the local
+// horizon take their state from the local viewpoints; elsewhere frontier
+// clusters mark unseen cells as exploring. Each exploring cell keeps a goal:
+// a traversable floor cell from which it can be explored.
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <vector>
+
+#include "oto/planner/frontier.hpp"
+#include "oto/planner/viewpoints.hpp"
+
+namespace oto::planner {
+
+enum class SubspaceState : uint8_t { kUnseen, kExploring, kCovered };
+
+class Subspaces {
+ public:
+  struct Config {
+    double cell_size_m = 6.0;     // TARE: horizon / 5
+    double cell_height_m = 10.0;  // one layer for single-level worlds; deck spacing for garages
+    double min_gain = 3.0;        // a viewpoint at least this good keeps its cell exploring
+    void validate() const;
+  };
+  Subspaces(const Eigen::AlignedBox3d& bounds_W, const Config& config);
+
+  // Cells whose centre lies in the inner part of the horizon are judged by the
+  // local viewpoints: exploring if one of their viewpoints has gain, else covered.
+  void update_from_local(const LocalViewpoints& local, double inner_margin_m);
+  // Unseen cells containing a frontier cluster become exploring, with a goal
+  // near the cluster (none found: left unseen). A covered cell re-opens when
+  // it holds clearly more frontier cells than when it was last judged.
+  void update_from_frontiers(const std::vector<FrontierCluster>& clusters, const TraversabilityMap& trav,
+                             size_t reopen_margin_cells);
+  void mark_unreachable(size_t cell) { unreachable_[cell] = 1; }
+
+  size_t size() const { return state_.size(); }
+  SubspaceState state(size_t cell) const { return state_[cell]; }
+  bool unreachable(size_t cell) const { return unreachable_[cell] != 0; }
+  std::optional<size_t> goal(size_t cell) const { return goal_[cell]; }
+  Eigen::Vector3d centre_W(size_t cell) const;
+  std::optional<size_t> cell_of(const Eigen::Vector3d& p_W) const;
+  // Exploring cells with a goal that were not found unreachable.
+  std::vector<size_t> exploring() const;
+
+ private:
+  Config config_;
+  Eigen::AlignedBox3d bounds_W_;
+  Eigen::Vector3i dims_;
+  std::vector<SubspaceState> state_;
+  std::vector<std::optional<size_t>> goal_;
+  std::vector<double> goal_gain_;
+  std::vector<uint8_t> unreachable_;
+  std::vector<size_t> frontiers_when_judged_;
+  std::vector<size_t> frontiers_now_;
+};
+
+}  // namespace oto::planner

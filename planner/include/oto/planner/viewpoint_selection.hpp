@@ -1,0 +1,46 @@
+#pragma once
+// TARE's local selection: a randomized greedy set cover of the targets by the
+// candidate viewpoints, repeated several times; each cover is ordered by the
+// ATSP solver from the robot (optionally ending at an exit point toward the
+// global goal), and the shortest tour is kept.
+
+#include <functional>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "oto/planner/atsp.hpp"
+#include "oto/planner/viewpoints.hpp"
+
+namespace oto::planner {
+
+struct SelectionConfig {
+  int tries = 10;               // TARE: 10
+  int random_pool = 3;          // later tries pick uniformly among the best few
+  double min_gain = 3.0;        // stop covering when the best marginal gain falls below
+  void validate() const;
+};
+
+// Utility used to rank candidates: TARE ranks by raw gain; OTO re-weights it
+// (issue 4). Arguments: the viewpoint and its marginal gain.
+using UtilityFn = std::function<double(const Viewpoint&, double marginal_gain)>;
+
+struct LocalTour {
+  std::vector<int> viewpoints;  // indices into LocalViewpoints::viewpoints, in visiting order
+  double length_m = 0.0;        // robot -> ... (-> exit)
+  double covered_gain = 0.0;
+};
+
+// dist(i, j): path distance between selected viewpoints i and j (indices into
+// the viewpoint list), robot_dist(i) from the robot, exit_dist(i) to the exit
+// point (nullptr: open tour).
+struct TourCosts {
+  std::function<double(int, int)> between;
+  std::function<double(int)> to_exit;  // empty: open tour
+};
+
+std::optional<LocalTour> select_local_tour(const LocalViewpoints& local, const SelectionConfig& config,
+                                           const UtilityFn& utility, const TourCosts& costs,
+                                           const AtspSolver& solver, std::mt19937_64& rng);
+
+}  // namespace oto::planner

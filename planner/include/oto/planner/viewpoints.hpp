@@ -1,0 +1,51 @@
+#pragma once
+// Candidate viewpoints in the local horizon (TARE): a lattice of positions
+// around the robot, each snapped to a traversable floor cell that the robot
+// can reach, and the targets each would see with the LiDAR model: within the
+// coverage range, inside the vertical field of view, in line of sight.
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "oto/planner/graph_search.hpp"
+#include "oto/planner/surface_coverage.hpp"
+
+namespace oto::planner {
+
+struct ViewpointConfig {
+  double horizon_size_m = 30.0;        // local horizon edge (TARE indoor: 50 x 0.6 m)
+  double lattice_resolution_m = 0.6;
+  double horizon_half_height_m = 2.0;  // candidate floors within ±this of the robot's base
+  double sensor_height_m = 0.75;
+  double vertical_fov_half_deg = 15.0;
+  double min_range_m = 0.5;
+  int target_block_cells = 3;          // targets pooled into 0.9 m blocks at 0.3 m
+  void validate() const;
+};
+
+struct Viewpoint {
+  size_t floor_cell = 0;
+  Eigen::Vector3d base_W;       // vehicle base on the floor
+  double path_distance_m = 0;   // from the robot over traversable cells (c_l)
+  std::vector<int> targets;     // indices into the target list
+  double gain = 0;              // summed target weights
+};
+
+struct LocalViewpoints {
+  Eigen::AlignedBox3d horizon_W;
+  std::vector<TargetBlock> targets;
+  std::vector<Viewpoint> viewpoints;  // reachable candidates with at least one target
+  size_t num_candidates = 0;          // reachable lattice candidates before the gain filter
+};
+
+// Builds the candidates around robot_base_W. robot_field: distances from the
+// robot's floor cell (bounded), used for reachability and c_l.
+LocalViewpoints build_viewpoints(const TraversabilityMap& trav, const SurfaceCoverage& coverage,
+                                 const std::vector<size_t>& frontier_cells, const DistanceField& robot_field,
+                                 const Eigen::Vector3d& robot_base_W, const ViewpointConfig& config);
+
+// Whether a target at p_W is seen from a sensor at eye_W (range, FoV, LoS).
+bool sees(const OccupancyMap& map, const Eigen::Vector3d& eye_W, const Eigen::Vector3d& p_W,
+          double range_m, const ViewpointConfig& config);
+
+}  // namespace oto::planner

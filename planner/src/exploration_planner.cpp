@@ -1,0 +1,238 @@
+#include "oto/planner/exploration_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+namespace oto::planner {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+void ExplorationConfig::validate() const {
+  map.validate();
+  traversability.validate();
+  coverage.validate();
+  viewpoints.validate();
+  selection.validate();
+  subspaces.validate();
+  atsp.validate();
+  if (!(frontier_window_m > 0.0)) throw std::invalid_argument("frontier_window_m: must be > 0");
+  if (frontier_cluster_min_cells < 1) throw std::invalid_argument("frontier_cluster_min_cells: must be >= 1");
+}
+
+ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Pose2_5& start)
+    : config_(config),
+      map_([&] {
+        config.validate();
+        OccupancyMap::Config m = config.map;
+        m.z_shift_m = OccupancyMap::z_shift_for_ground(start.position_W.z(), m.resolution_m);
+        return m;
+      }()),
+      trav_(map_, config.traversability),
+      coverage_(map_, config.coverage),
+      subspaces_(config.map.bounds_W, config.subspaces),
+      roadmap_(config.roadmap),
+      solver_(config.atsp),
+      rng_(config.seed) {}
+
+void ExplorationPlanner::add_scan(const Scan& scan) {
+  const Eigen::Vector3d base = scan.origin_W - Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m);
+  map_.mark_footprint(base, config_.traversability.footprint_radius_m, config_.traversability.body_height_m);
+  map_.insert(scan);
+  coverage_.update(scan);
+}
+
+void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W) {
+  // TARE's full detection: every cell of the window, every cycle. Frontiers
+  // outside the window keep their last status.
+  const double h = 0.5 * config_.frontier_window_m;
+  const Eigen::AlignedBox3d window(robot_W - Eigen::Vector3d(h, h, h), robot_W + Eigen::Vector3d(h, h, h));
+  const std::vector<size_t> inside = FullFrontierDetector().detect(map_, window);
+  std::vector<size_t> kept;
+  kept.reserve(frontiers_.size() + inside.size());
+  for (size_t f : frontiers_)
+    if (!window.contains(map_.center_W(f))) kept.push_back(f);
+  std::vector<size_t> merged;
+  merged.reserve(kept.size() + inside.size());
+  std::merge(kept.begin(), kept.end(), inside.begin(), inside.end(), std::back_inserter(merged));
+  frontiers_.swap(merged);
+}
+
+Path ExplorationPlanner::smooth(const std::vector<size_t>& cells) const {
+  Path path;
+  if (cells.empty()) return path;
+  std::vector<Eigen::Vector3d> pts;
+  for (size_t c : cells) pts.push_back(trav_.base_W(c));
+  // String pulling: jump to the farthest point reachable in a straight line.
+  size_t i = 0;
+  path.waypoints_W.push_back(pts[0]);
+  while (i + 1 < pts.size()) {
+    size_t j = std::min(pts.size() - 1, i + 40);
+    while (j > i + 1 && !straight_traversable(trav_, pts[i], pts[j])) --j;
+    path.waypoints_W.push_back(pts[j]);
+    i = j;
+  }
+  return path;
+}
+
+std::optional<Path> ExplorationPlanner::path_through(const std::vector<size_t>& floor_cells) const {
+  std::vector<size_t> all;
+  for (size_t k = 1; k < floor_cells.size(); ++k) {
+    const auto leg = astar(trav_, floor_cells[k - 1], floor_cells[k], 400'000);
+    if (!leg) return std::nullopt;
+    all.insert(all.end(), leg->cells.begin() + (all.empty() ? 0 : 1), leg->cells.end());
+  }
+  return smooth(all);
+}
+
+PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double /*t_s*/) {
+  const auto t_start = Clock::now();
+  PlanResult result;
+  trav_.invalidate();
+  const Eigen::Vector3d base = robot.position_W;
+  roadmap_.add_pose(base, trav_);
+
+  auto t0 = Clock::now();
+  update_frontiers(base);
+  const auto clusters = cluster_frontiers(map_, frontiers_, config_.frontier_cluster_min_cells);
+  result.times.frontiers_ms = ms_since(t0);
+  result.frontier_cells = frontiers_.size();
+
+  const auto robot_floor = trav_.floor_near(base + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0);
+  if (!robot_floor) {
+    result.mode = "no_floor";
+    result.times.total_ms = ms_since(t_start);
+    return result;  // keep the current path; the footprint marks the floor next scan
+  }
+
+  t0 = Clock::now();
+  const double reach = 1.5 * config_.viewpoints.horizon_size_m;
+  const DistanceField robot_field(trav_, *robot_floor, reach);
+  const LocalViewpoints local = build_viewpoints(trav_, coverage_, frontiers_, robot_field, base, config_.viewpoints);
+  result.viewpoint_candidates = local.num_candidates;
+  // Give up on what the robot stands next to but cannot get.
+  for (const Viewpoint& v : local.viewpoints)
+    if ((v.base_W - base).norm() < 0.8)
+      for (int t : v.targets)
+        for (size_t c : local.targets[t].cells) coverage_.give_up(c);
+  result.times.viewpoints_ms = ms_since(t0);
+
+  t0 = Clock::now();
+  subspaces_.update_from_local(local, config_.viewpoints.lattice_resolution_m);
+  subspaces_.update_from_frontiers(clusters, trav_, 3 * static_cast<size_t>(config_.frontier_cluster_min_cells));
+  const std::vector<size_t> exploring = subspaces_.exploring();
+  result.exploring_subspaces = exploring.size();
+  // Global tour over the exploring subspaces, priced on the roadmap.
+  std::optional<size_t> global_goal;
+  if (!exploring.empty()) {
+    const int robot_node = roadmap_.nearest(base);
+    std::vector<int> node(exploring.size());
+    std::vector<Eigen::Vector3d> goal_W(exploring.size());
+    std::map<int, std::vector<double>> dist_cache;
+    auto from = [&](int n) -> const std::vector<double>& {
+      auto it = dist_cache.find(n);
+      if (it == dist_cache.end()) it = dist_cache.emplace(n, roadmap_.distances_from(n)).first;
+      return it->second;
+    };
+    for (size_t i = 0; i < exploring.size(); ++i) {
+      goal_W[i] = trav_.base_W(*subspaces_.goal(exploring[i]));
+      node[i] = roadmap_.nearest(goal_W[i]);
+    }
+    auto cost = [&](int na, const Eigen::Vector3d& a, int nb, const Eigen::Vector3d& b) {
+      const double via = from(na)[nb] + (roadmap_.node(na) - a).norm() + (roadmap_.node(nb) - b).norm();
+      return std::isfinite(via) ? std::max(via, (a - b).norm()) : 1e6 + (a - b).norm();
+    };
+    AtspProblem p;
+    p.n = static_cast<int>(exploring.size()) + 1;
+    p.cost.assign(static_cast<size_t>(p.n) * p.n, 0.0);
+    for (int i = 0; i < p.n; ++i)
+      for (int j = 0; j < p.n; ++j) {
+        if (i == j) continue;
+        const int ni = i == 0 ? robot_node : node[i - 1], nj = j == 0 ? robot_node : node[j - 1];
+        const Eigen::Vector3d& a = i == 0 ? base : goal_W[i - 1];
+        const Eigen::Vector3d& b = j == 0 ? base : goal_W[j - 1];
+        p.at(i, j) = j == 0 ? 0.0 : cost(ni, a, nj, b);  // open tour: returning is free
+      }
+    const AtspSolution tour = solver_.solve_path(p, 0);
+    if (tour.order.size() > 1) global_goal = exploring[tour.order[1] - 1];
+  }
+  result.times.global_ms = ms_since(t0);
+
+  // Local tour, ending toward the global goal if there is one.
+  t0 = Clock::now();
+  std::map<std::pair<size_t, size_t>, double> pair_cache;
+  TourCosts costs;
+  costs.between = [&](int i, int j) {
+    const size_t a = local.viewpoints[i].floor_cell, b = local.viewpoints[j].floor_cell;
+    const auto key = std::minmax(a, b);
+    auto it = pair_cache.find(key);
+    if (it == pair_cache.end()) {
+      const auto path = astar(trav_, a, b, 50'000);
+      it = pair_cache.emplace(key, path ? path->length_m : 1e6).first;
+    }
+    return it->second;
+  };
+  if (global_goal) {
+    const Eigen::Vector3d g = trav_.base_W(*subspaces_.goal(*global_goal));
+    costs.to_exit = [&, g](int i) { return (local.viewpoints[i].base_W - g).norm(); };
+  }
+  const UtilityFn gain_only = [](const Viewpoint&, double marginal) { return marginal; };
+  const auto tour = select_local_tour(local, config_.selection, gain_only, costs, solver_, rng_);
+  result.times.selection_ms = ms_since(t0);
+
+  t0 = Clock::now();
+  if (tour && !tour->viewpoints.empty()) {
+    result.selected_viewpoints = tour->viewpoints.size();
+    std::vector<size_t> stops{*robot_floor};
+    for (size_t k = 0; k < std::min<size_t>(3, tour->viewpoints.size()); ++k)
+      stops.push_back(local.viewpoints[tour->viewpoints[k]].floor_cell);
+    const auto first = robot_field.path_to(stops[1]);
+    std::vector<size_t> cells = first ? first->cells : std::vector<size_t>{};
+    for (size_t k = 2; k < stops.size() && first; ++k) {
+      const auto leg = astar(trav_, stops[k - 1], stops[k], 100'000);
+      if (!leg) break;
+      cells.insert(cells.end(), leg->cells.begin() + 1, leg->cells.end());
+    }
+    result.path = smooth(cells);
+    result.mode = "local";
+    stuck_cycles_ = 0;
+  } else {
+    // Nothing to see here: drive to the global goal, skipping unreachable ones.
+    bool routed = false;
+    for (int attempt = 0; attempt < 3 && global_goal && !routed; ++attempt) {
+      const size_t goal = *subspaces_.goal(*global_goal);
+      if (const auto path = path_through({*robot_floor, goal})) {
+        result.path = *path;
+        routed = true;
+      } else {
+        subspaces_.mark_unreachable(*global_goal);
+        global_goal.reset();
+        const auto left = subspaces_.exploring();
+        if (!left.empty()) global_goal = left.front();
+      }
+    }
+    if (routed) {
+      result.mode = "global";
+    } else if (subspaces_.exploring().empty()) {
+      result.status = PlanStatus::kDone;
+      result.mode = "done";
+    } else {
+      result.status = PlanStatus::kStuck;
+      result.mode = "stuck";
+    }
+  }
+  result.times.paths_ms = ms_since(t0);
+  result.times.total_ms = ms_since(t_start);
+  return result;
+}
+
+}  // namespace oto::planner

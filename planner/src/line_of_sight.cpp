@@ -1,0 +1,45 @@
+#include "oto/planner/line_of_sight.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace oto::planner {
+
+bool line_of_sight(const OccupancyMap& map, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                   int skip_end_cells) {
+  const double res = map.resolution_m();
+  auto cell = map.local_W(a_W);
+  const auto goal = map.local_W(b_W);
+  // Positions in cell units from the corner of local cell (0, 0, 0).
+  const Eigen::Vector3d corner_W = map.center_W(0) - Eigen::Vector3d::Constant(0.5 * res);
+  const Eigen::Vector3d a = (a_W - corner_W) / res, b = (b_W - corner_W) / res;
+  const Eigen::Vector3d d = b - a;
+  int64_t step[3];
+  double t_max[3], t_delta[3];
+  for (int k = 0; k < 3; ++k) {
+    step[k] = d[k] > 0 ? 1 : (d[k] < 0 ? -1 : 0);
+    if (step[k] == 0) {
+      t_max[k] = t_delta[k] = INFINITY;
+      continue;
+    }
+    const double boundary = step[k] > 0 ? std::floor(a[k]) + 1.0 : std::floor(a[k]);
+    t_max[k] = (boundary - a[k]) / d[k];
+    t_delta[k] = 1.0 / std::abs(d[k]);
+  }
+  const int64_t max_steps = std::abs(goal.x() - cell.x()) + std::abs(goal.y() - cell.y()) +
+                            std::abs(goal.z() - cell.z()) + 3;
+  for (int64_t i = 0; i < max_steps; ++i) {
+    const bool near_end = std::abs(cell.x() - goal.x()) <= skip_end_cells &&
+                          std::abs(cell.y() - goal.y()) <= skip_end_cells &&
+                          std::abs(cell.z() - goal.z()) <= skip_end_cells;
+    if (near_end) return true;
+    if (map.state_local(cell.x(), cell.y(), cell.z()) == CellState::kOccupied) return false;
+    int k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    if (t_max[k] > 1.0) return true;  // passed b without reaching its neighbourhood (rounding)
+    cell[k] += step[k];
+    t_max[k] += t_delta[k];
+  }
+  return true;
+}
+
+}  // namespace oto::planner

@@ -1,0 +1,101 @@
+#include "oto/planner/subspaces.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace oto::planner {
+
+void Subspaces::Config::validate() const {
+  if (!(cell_size_m > 0.0)) throw std::invalid_argument("cell_size_m: must be > 0");
+  if (!(cell_height_m > 0.0)) throw std::invalid_argument("cell_height_m: must be > 0");
+  if (!(min_gain > 0.0)) throw std::invalid_argument("min_gain: must be > 0");
+}
+
+Subspaces::Subspaces(const Eigen::AlignedBox3d& bounds_W, const Config& config)
+    : config_(config), bounds_W_(bounds_W) {
+  config_.validate();
+  const Eigen::Vector3d size = bounds_W.sizes();
+  dims_ = Eigen::Vector3i(static_cast<int>(std::ceil(size.x() / config_.cell_size_m)),
+                          static_cast<int>(std::ceil(size.y() / config_.cell_size_m)),
+                          static_cast<int>(std::ceil(size.z() / config_.cell_height_m)));
+  dims_ = dims_.cwiseMax(1);
+  const size_t n = static_cast<size_t>(dims_.prod());
+  state_.assign(n, SubspaceState::kUnseen);
+  goal_.assign(n, std::nullopt);
+  goal_gain_.assign(n, 0.0);
+  unreachable_.assign(n, 0);
+  frontiers_when_judged_.assign(n, 0);
+  frontiers_now_.assign(n, 0);
+}
+
+std::optional<size_t> Subspaces::cell_of(const Eigen::Vector3d& p_W) const {
+  const Eigen::Vector3d rel = p_W - bounds_W_.min();
+  const int x = static_cast<int>(std::floor(rel.x() / config_.cell_size_m));
+  const int y = static_cast<int>(std::floor(rel.y() / config_.cell_size_m));
+  const int z = static_cast<int>(std::floor(rel.z() / config_.cell_height_m));
+  if (x < 0 || y < 0 || z < 0 || x >= dims_.x() || y >= dims_.y() || z >= dims_.z()) return std::nullopt;
+  return static_cast<size_t>((z * dims_.y() + y) * dims_.x() + x);
+}
+
+Eigen::Vector3d Subspaces::centre_W(size_t cell) const {
+  const int i = static_cast<int>(cell);
+  const int x = i % dims_.x(), y = (i / dims_.x()) % dims_.y(), z = i / (dims_.x() * dims_.y());
+  return bounds_W_.min() + Eigen::Vector3d((x + 0.5) * config_.cell_size_m, (y + 0.5) * config_.cell_size_m,
+                                           (z + 0.5) * config_.cell_height_m);
+}
+
+void Subspaces::update_from_local(const LocalViewpoints& local, double inner_margin_m) {
+  Eigen::AlignedBox3d inner = local.horizon_W;
+  inner.min().head<2>().array() += inner_margin_m;
+  inner.max().head<2>().array() -= inner_margin_m;
+  // Judge the cells whose centre (in xy, on the robot's level) lies inside.
+  std::vector<char> judged(state_.size(), 0);
+  for (size_t c = 0; c < state_.size(); ++c) {
+    const Eigen::Vector3d centre = centre_W(c);
+    const Eigen::Vector3d probe(centre.x(), centre.y(), local.horizon_W.center().z());
+    if (!inner.contains(probe) || cell_of(probe) != c) continue;
+    judged[c] = 1;
+    frontiers_when_judged_[c] = frontiers_now_[c];
+    state_[c] = SubspaceState::kCovered;
+    goal_[c].reset();
+    goal_gain_[c] = 0.0;
+  }
+  for (const Viewpoint& v : local.viewpoints) {
+    const auto c = cell_of(v.base_W);
+    if (!c || !judged[*c] || v.gain < config_.min_gain) continue;
+    state_[*c] = SubspaceState::kExploring;
+    unreachable_[*c] = 0;
+    if (v.gain > goal_gain_[*c]) {
+      goal_gain_[*c] = v.gain;
+      goal_[*c] = v.floor_cell;
+    }
+  }
+}
+
+void Subspaces::update_from_frontiers(const std::vector<FrontierCluster>& clusters, const TraversabilityMap& trav,
+                                      size_t reopen_margin_cells) {
+  std::fill(frontiers_now_.begin(), frontiers_now_.end(), 0);
+  for (const FrontierCluster& f : clusters)
+    if (const auto c = cell_of(f.centroid_W)) frontiers_now_[*c] += f.cells.size();
+  for (const FrontierCluster& f : clusters) {
+    const auto c = cell_of(f.centroid_W);
+    if (!c || state_[*c] == SubspaceState::kExploring) continue;
+    const bool reopen = state_[*c] == SubspaceState::kCovered &&
+                        frontiers_now_[*c] > frontiers_when_judged_[*c] + reopen_margin_cells;
+    if (state_[*c] == SubspaceState::kCovered && !reopen) continue;
+    const auto floor = trav.floor_near(f.centroid_W, 3.0, 4.0);
+    if (!floor) continue;
+    state_[*c] = SubspaceState::kExploring;
+    goal_[*c] = floor;
+    goal_gain_[*c] = 0.0;
+  }
+}
+
+std::vector<size_t> Subspaces::exploring() const {
+  std::vector<size_t> out;
+  for (size_t c = 0; c < state_.size(); ++c)
+    if (state_[c] == SubspaceState::kExploring && goal_[c] && !unreachable_[c]) out.push_back(c);
+  return out;
+}
+
+}  // namespace oto::planner

@@ -1,0 +1,108 @@
+#include "oto/planner/traversability.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace oto::planner {
+
+void TraversabilityMap::Config::validate() const {
+  if (!(body_height_m > 0.0 && body_height_m < 10.0)) throw std::invalid_argument("body_height_m: must be in (0, 10)");
+  if (!(footprint_radius_m > 0.0)) throw std::invalid_argument("footprint_radius_m: must be > 0");
+  if (!(safety_margin_m >= 0.0)) throw std::invalid_argument("safety_margin_m: must be >= 0");
+  if (max_step_cells < 0 || max_step_cells > 3) throw std::invalid_argument("max_step_cells: must be in [0, 3]");
+  if (!(floor_fill_m >= 0.0 && floor_fill_m <= 10.0)) throw std::invalid_argument("floor_fill_m: must be in [0, 10]");
+}
+
+TraversabilityMap::TraversabilityMap(const OccupancyMap& map, const Config& config)
+    : map_(map), config_(config) {
+  config_.validate();
+  const double res = map.resolution_m();
+  body_cells_ = std::max(1, static_cast<int>(std::ceil(config_.body_height_m / res - 1e-9)));
+  // Cells whose centre lies within the clearance radius of the column centre.
+  const double r = (config_.footprint_radius_m + config_.safety_margin_m) / res;
+  const int n = static_cast<int>(std::ceil(r));
+  for (int dy = -n; dy <= n; ++dy)
+    for (int dx = -n; dx <= n; ++dx)
+      if (dx * dx + dy * dy <= r * r) disk_.push_back({dx, dy});
+  cache_.assign(map.grid().size(), 0);
+  fill_cells_ = static_cast<int>(std::ceil(config_.floor_fill_m / res));
+}
+
+void TraversabilityMap::invalidate() { std::fill(cache_.begin(), cache_.end(), 0); }
+
+bool TraversabilityMap::is_known_floor(int64_t x, int64_t y, int64_t z) const {
+  return map_.state_local(x, y, z) == CellState::kOccupied && map_.state_local(x, y, z + 1) == CellState::kFree;
+}
+
+bool TraversabilityMap::is_floor(size_t cell) const {
+  const auto l = map_.grid().local(cell);
+  const CellState s = map_.state(cell);
+  if (s == CellState::kOccupied) return map_.state_local(l.x(), l.y(), l.z() + 1) == CellState::kFree;
+  if (map_.state_local(l.x(), l.y(), l.z() + 1) == CellState::kOccupied) return false;
+  // A cell without a return between floor cells of the same layer counts as
+  // floor: the LiDAR leaves a blind disc around the vehicle (the -15° beam
+  // meets the floor 2.8 m out), sees floors in rings, and its grazing rays
+  // cross the top of floor cells before they hit the floor further on, which
+  // marks those cells free. Known floor must lie within fill_cells on both
+  // sides along x or along y (interpolate, never extrapolate), and the cell
+  // below must not be free: where rays went down through the layer there is
+  // a real opening (a deck edge, a ramp well).
+  auto drop = [&](int64_t x, int64_t y) {
+    return map_.state_local(x, y, l.z()) == CellState::kFree && map_.state_local(x, y, l.z() - 1) == CellState::kFree;
+  };
+  if (drop(l.x(), l.y())) return false;
+  auto floor_along = [&](int dx, int dy) {
+    for (int k = 1; k <= fill_cells_; ++k) {
+      const int64_t x = l.x() + dx * k, y = l.y() + dy * k;
+      if (is_known_floor(x, y, l.z())) return true;
+      if (drop(x, y)) return false;
+    }
+    return false;
+  };
+  return (floor_along(1, 0) && floor_along(-1, 0)) || (floor_along(0, 1) && floor_along(0, -1));
+}
+
+bool TraversabilityMap::is_traversable(size_t cell) const {
+  uint8_t& c = cache_[cell];
+  if (c == 0) c = compute_traversable(cell) ? 2 : 1;
+  return c == 2;
+}
+
+bool TraversabilityMap::compute_traversable(size_t cell) const {
+  if (!is_floor(cell)) return false;
+  const auto l = map_.grid().local(cell);
+  // Occupied cells up to one step above the floor are ground (a ramp rising
+  // into the next layer, a kerb); above that they are obstacles.
+  for (int dz = 1 + config_.max_step_cells; dz <= body_cells_; ++dz)
+    for (const auto& d : disk_)
+      if (map_.state_local(l.x() + d[0], l.y() + d[1], l.z() + dz) == CellState::kOccupied) return false;
+  return true;
+}
+
+std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, double max_drop_m,
+                                                    double radius_m) const {
+  const auto& g = map_.grid();
+  const auto l = map_.local_W(p_W);
+  const auto drop = static_cast<int64_t>(std::ceil(max_drop_m / map_.resolution_m()));
+  auto column = [&](int64_t x, int64_t y) -> std::optional<size_t> {
+    for (int64_t z = l.z(); z >= l.z() - drop; --z)
+      if (g.contains_local(x, y, z) && is_traversable(g.index_of_local(x, y, z))) return g.index_of_local(x, y, z);
+    return std::nullopt;
+  };
+  if (auto c = column(l.x(), l.y())) return c;
+  const auto n = static_cast<int64_t>(std::ceil(radius_m / map_.resolution_m()));
+  std::optional<size_t> best;
+  int64_t best_d2 = n * n + 1;
+  for (int64_t dy = -n; dy <= n; ++dy)
+    for (int64_t dx = -n; dx <= n; ++dx) {
+      const int64_t d2 = dx * dx + dy * dy;
+      if (d2 >= best_d2) continue;
+      if (auto c = column(l.x() + dx, l.y() + dy)) {
+        best = c;
+        best_d2 = d2;
+      }
+    }
+  return best;
+}
+
+}  // namespace oto::planner

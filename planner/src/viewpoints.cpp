@@ -1,0 +1,98 @@
+#include "oto/planner/viewpoints.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "oto/planner/line_of_sight.hpp"
+
+namespace oto::planner {
+
+void ViewpointConfig::validate() const {
+  if (!(horizon_size_m > 0.0)) throw std::invalid_argument("horizon_size_m: must be > 0");
+  if (!(lattice_resolution_m > 0.0 && lattice_resolution_m <= horizon_size_m))
+    throw std::invalid_argument("lattice_resolution_m: must be in (0, horizon_size_m]");
+  if (!(horizon_half_height_m > 0.0)) throw std::invalid_argument("horizon_half_height_m: must be > 0");
+  if (!(vertical_fov_half_deg > 0.0 && vertical_fov_half_deg <= 90.0))
+    throw std::invalid_argument("vertical_fov_half_deg: must be in (0, 90]");
+  if (target_block_cells < 1) throw std::invalid_argument("target_block_cells: must be >= 1");
+}
+
+bool sees(const OccupancyMap& map, const Eigen::Vector3d& eye_W, const Eigen::Vector3d& p_W, double range_m,
+          const ViewpointConfig& config) {
+  const Eigen::Vector3d d = p_W - eye_W;
+  const double dist = d.norm();
+  if (dist > range_m || dist < config.min_range_m) return false;
+  const double elevation = std::atan2(d.z(), d.head<2>().norm()) * 180.0 / std::numbers::pi;
+  if (std::abs(elevation) > config.vertical_fov_half_deg) return false;
+  return line_of_sight(map, eye_W, p_W);
+}
+
+LocalViewpoints build_viewpoints(const TraversabilityMap& trav, const SurfaceCoverage& coverage,
+                                 const std::vector<size_t>& frontier_cells, const DistanceField& robot_field,
+                                 const Eigen::Vector3d& robot_base_W, const ViewpointConfig& config) {
+  config.validate();
+  const OccupancyMap& map = trav.map();
+  LocalViewpoints out;
+  const double half = 0.5 * config.horizon_size_m;
+  const Eigen::Vector3d extent(half, half, config.horizon_half_height_m + 2.5);
+  out.horizon_W = Eigen::AlignedBox3d(robot_base_W - extent, robot_base_W + extent);
+  out.targets = collect_targets(map, coverage, frontier_cells, out.horizon_W, config.target_block_cells);
+
+  // Lattice candidates, aligned to multiples of the resolution in W so they
+  // do not drift with the robot.
+  const double res = config.lattice_resolution_m;
+  const int n = static_cast<int>(std::floor(half / res));
+  const double x0 = std::round(robot_base_W.x() / res) * res, y0 = std::round(robot_base_W.y() / res) * res;
+  std::vector<Viewpoint> candidates;
+  for (int j = -n; j <= n; ++j)
+    for (int i = -n; i <= n; ++i) {
+      const Eigen::Vector3d top(x0 + i * res, y0 + j * res, robot_base_W.z() + config.horizon_half_height_m);
+      const auto floor = trav.floor_near(top, 2.0 * config.horizon_half_height_m, 0.0);
+      if (!floor) continue;
+      const auto d = robot_field.distance_m(*floor);
+      if (!d) continue;
+      Viewpoint v;
+      v.floor_cell = *floor;
+      v.base_W = trav.base_W(*floor);
+      v.path_distance_m = *d;
+      candidates.push_back(std::move(v));
+    }
+  out.num_candidates = candidates.size();
+
+  // Visibility: bucket candidates by coverage-range cells, test each target
+  // against the candidates in the neighbouring buckets only.
+  const double range = coverage.coverage_range_m();
+  auto bucket = [&](const Eigen::Vector3d& p) {
+    return std::make_pair(static_cast<int64_t>(std::floor(p.x() / range)), static_cast<int64_t>(std::floor(p.y() / range)));
+  };
+  struct PairHash {
+    size_t operator()(const std::pair<int64_t, int64_t>& k) const { return std::hash<int64_t>()(k.first * 1000003 + k.second); }
+  };
+  std::unordered_map<std::pair<int64_t, int64_t>, std::vector<int>, PairHash> buckets;
+  for (int c = 0; c < static_cast<int>(candidates.size()); ++c) buckets[bucket(candidates[c].base_W)].push_back(c);
+  const Eigen::Vector3d eye(0, 0, config.sensor_height_m);
+  for (int t = 0; t < static_cast<int>(out.targets.size()); ++t) {
+    const auto [bx, by] = bucket(out.targets[t].position_W);
+    for (int64_t dy = -1; dy <= 1; ++dy)
+      for (int64_t dx = -1; dx <= 1; ++dx) {
+        const auto it = buckets.find({bx + dx, by + dy});
+        if (it == buckets.end()) continue;
+        for (int c : it->second) {
+          Viewpoint& v = candidates[c];
+          if (!sees(map, v.base_W + eye, out.targets[t].position_W, range, config)) continue;
+          v.targets.push_back(t);
+          v.gain += out.targets[t].weight;
+        }
+      }
+  }
+  for (auto& v : candidates)
+    if (!v.targets.empty()) {
+      std::sort(v.targets.begin(), v.targets.end());
+      out.viewpoints.push_back(std::move(v));
+    }
+  return out;
+}
+
+}  // namespace oto::planner

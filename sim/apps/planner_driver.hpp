@@ -1,0 +1,46 @@
+#pragma once
+// Where the simulator and the planner meet: a sim::Driver that feeds scans to
+// an ExplorationPlanner and hands its paths to the vehicle, recording the
+// planner's own per-cycle timings.
+
+#include <string>
+#include <vector>
+
+#include "oto/planner/exploration_planner.hpp"
+#include "oto/sim/driver.hpp"
+
+namespace oto::apps {
+
+struct CycleRecord {
+  double t_s = 0;
+  planner::StageTimes times;
+  size_t frontier_cells = 0, candidates = 0, selected = 0, exploring = 0;
+  std::string mode;
+};
+
+class PlannerDriver : public sim::Driver {
+ public:
+  PlannerDriver(const planner::ExplorationConfig& config, const Pose2_5& start) : planner_(config, start) {}
+
+  void on_scan(const Scan& scan, const sim::VehicleState&) override { planner_.add_scan(scan); }
+
+  sim::DriverCommand plan(const sim::DriverInput& in) override {
+    const planner::PlanResult r = planner_.plan(in.vehicle.pose, in.t_s);
+    cycles_.push_back({in.t_s, r.times, r.frontier_cells, r.viewpoint_candidates, r.selected_viewpoints,
+                       r.exploring_subspaces, r.mode});
+    sim::DriverCommand cmd;
+    if (r.status == planner::PlanStatus::kDone) cmd.status = sim::DriverStatus::kDone;
+    else if (r.status == planner::PlanStatus::kStuck) cmd.status = sim::DriverStatus::kStuck;
+    else if (!r.path.empty()) cmd.path = r.path;
+    return cmd;
+  }
+
+  const std::vector<CycleRecord>& cycles() const { return cycles_; }
+  const planner::ExplorationPlanner& planner() const { return planner_; }
+
+ private:
+  planner::ExplorationPlanner planner_;
+  std::vector<CycleRecord> cycles_;
+};
+
+}  // namespace oto::apps

@@ -1,0 +1,138 @@
+// Occupancy map updates and the frontier rule, on analytic scans.
+
+#include <gtest/gtest.h>
+#include <octomap/OcTree.h>
+
+#include <filesystem>
+
+#include "analytic_scans.hpp"
+#include "oto/planner/frontier.hpp"
+#include "oto/planner/occupancy_map.hpp"
+
+namespace oto::planner {
+namespace {
+
+OccupancyMap::Config map_config(const Eigen::AlignedBox3d& bounds) {
+  OccupancyMap::Config c;
+  c.resolution_m = 0.3;
+  c.bounds_W = bounds;
+  c.z_shift_m = OccupancyMap::z_shift_for_ground(0.0, c.resolution_m);
+  return c;
+}
+
+const Eigen::AlignedBox3d kBounds(Eigen::Vector3d(-20, -20, -1), Eigen::Vector3d(20, 20, 4));
+
+TEST(OccupancyMap, BoxRoomScanMarksWallsOccupiedAndInteriorFree) {
+  testing::AnalyticWorld w;
+  w.add_room(0, 0, 10, 8, 3.0);
+  w.boxes.emplace_back(Eigen::Vector3d(-1, -1, 3.0), Eigen::Vector3d(11, 9, 3.2));  // ceiling
+  OccupancyMap map(map_config(kBounds));
+  const Scan scan = testing::lidar_scan(w, {4, 3, 0.75});
+  ASSERT_TRUE(scan.no_return_dirs_W.empty());  // closed room
+  const size_t changed = map.insert(scan).size();
+  EXPECT_EQ(changed, map.num_known_cells());
+  EXPECT_GT(changed, 1000u);
+  EXPECT_EQ(map.state(Eigen::Vector3d(4, 3, 0.75)), CellState::kFree);    // sensor cell
+  EXPECT_EQ(map.state(Eigen::Vector3d(7, 3, 0.75)), CellState::kFree);    // along a ray
+  EXPECT_EQ(map.state(Eigen::Vector3d(10.1, 3, 0.75)), CellState::kOccupied);  // wall hit
+  EXPECT_EQ(map.state(Eigen::Vector3d(12, 3, 0.75)), CellState::kUnknown);     // behind the wall
+  EXPECT_EQ(map.state(Eigen::Vector3d(8, 3, 0.0)), CellState::kOccupied);      // floor, mid-layer
+  EXPECT_EQ(map.state(Eigen::Vector3d(8, 3, 0.3)), CellState::kFree);          // just above it
+  // The same scan again changes (almost) nothing.
+  EXPECT_LT(map.insert(scan).size(), changed / 100 + 1);
+}
+
+TEST(OccupancyMap, NoReturnRaysClearUpToMaxRange) {
+  testing::AnalyticWorld w;
+  w.floor = false;
+  OccupancyMap map(map_config(kBounds));
+  map.insert(testing::lidar_scan(w, {0, 0, 1.0}));
+  // Beams are 2° apart (0.35 m at 10 m, more than a cell), so look for the
+  // free cells of the beams in each column along +x.
+  auto free_in_column = [&](double x) {
+    for (double z = -0.5; z < 3.5; z += 0.1)
+      if (map.state(Eigen::Vector3d(x, 0.1, z)) == CellState::kFree) return true;
+    return false;
+  };
+  for (double x = 1; x <= 14.5; x += 0.5) EXPECT_TRUE(free_in_column(x)) << x;
+  EXPECT_FALSE(free_in_column(15.6));
+  EXPECT_FALSE(free_in_column(17.0));
+  EXPECT_EQ(map.state(Eigen::Vector3d(0, 0, 3.9)), CellState::kUnknown);  // above the +15° cone
+}
+
+TEST(OccupancyMap, SavesAnOctomapFile) {
+  testing::AnalyticWorld w;
+  w.add_room(0, 0, 10, 8, 3.0);
+  OccupancyMap map(map_config(kBounds));
+  map.insert(testing::lidar_scan(w, {4, 3, 0.75}));
+  const auto file = std::filesystem::temp_directory_path() / ("oto_map_" + std::to_string(::getpid()) + ".bt");
+  map.save(file.string());
+  octomap::OcTree back(0.1);
+  ASSERT_TRUE(back.readBinary(file.string()));
+  EXPECT_DOUBLE_EQ(back.getResolution(), 0.3);
+  EXPECT_EQ(back.getNumLeafNodes(), map.tree().getNumLeafNodes());
+  std::filesystem::remove(file);
+}
+
+std::vector<size_t> frontiers(const OccupancyMap& map) {
+  return FullFrontierDetector().detect(map, kBounds);
+}
+
+TEST(Frontier, ClosedRoomHasNone) {
+  testing::AnalyticWorld w;
+  w.add_room(0, 0, 10, 8, 3.0);
+  w.boxes.emplace_back(Eigen::Vector3d(-1, -1, 3.0), Eigen::Vector3d(11, 9, 3.2));  // ceiling
+  OccupancyMap map(map_config(kBounds));
+  map.insert(testing::lidar_scan(w, {4, 3, 0.75}));
+  map.insert(testing::lidar_scan(w, {7, 5, 0.75}));
+  EXPECT_TRUE(frontiers(map).empty());
+}
+
+TEST(Frontier, RoomWithoutCeilingHasFrontiersOnlyAboveTheWalls) {
+  testing::AnalyticWorld w;
+  // Walls 7-8 m away, corners 10.6 m (all within range), 2.5 m high: the
+  // +15° beams clear them beyond 6.5 m and see open space above.
+  w.add_room(0, 0, 16, 14, 2.5);
+  OccupancyMap map(map_config(kBounds));
+  map.insert(testing::lidar_scan(w, {8, 7, 0.75}));
+  const auto f = frontiers(map);
+  EXPECT_FALSE(f.empty());
+  for (size_t i : f) EXPECT_GE(map.center_W(i).z(), 2.4);
+}
+
+TEST(Frontier, OpenGroundHasARingAtTheRangeLimit) {
+  testing::AnalyticWorld w;  // floor only
+  OccupancyMap map(map_config(kBounds));
+  map.insert(testing::lidar_scan(w, {0, 0, 0.75}));
+  const auto f = frontiers(map);
+  ASSERT_GT(f.size(), 100u);
+  for (size_t i : f) {
+    const Eigen::Vector3d c = map.center_W(i);
+    EXPECT_GT(c.head<2>().norm(), 13.0) << c.transpose();
+    EXPECT_LT(c.head<2>().norm(), 15.8) << c.transpose();
+  }
+}
+
+TEST(Frontier, DoorwayOpensFrontiersOutside) {
+  testing::AnalyticWorld w;
+  // Room with a 1.5 m door in the x = 10 wall (y in [3, 4.5]).
+  w.boxes.emplace_back(Eigen::Vector3d(-0.2, -0.2, 0), Eigen::Vector3d(10.2, 0, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(-0.2, 8, 0), Eigen::Vector3d(10.2, 8.2, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(-0.2, 0, 0), Eigen::Vector3d(0, 8, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(10.2, 3, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(10, 4.5, 0), Eigen::Vector3d(10.2, 8, 3));
+  OccupancyMap map(map_config(kBounds));
+  map.insert(testing::lidar_scan(w, {4, 3.75, 0.75}));
+  const auto f = frontiers(map);
+  ASSERT_FALSE(f.empty());
+  for (size_t i : f) EXPECT_GT(map.center_W(i).x(), 10.0);  // only beyond the door
+  const auto clusters = cluster_frontiers(map, f, 3);
+  ASSERT_FALSE(clusters.empty());
+  EXPECT_GT(clusters.front().centroid_W.x(), 10.0);
+  size_t total = 0;
+  for (const auto& c : clusters) total += c.cells.size();
+  EXPECT_LE(total, f.size());
+}
+
+}  // namespace
+}  // namespace oto::planner

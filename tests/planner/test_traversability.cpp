@@ -1,0 +1,102 @@
+// Traversability and A* on the robot's map: a two-deck world joined by a ramp.
+
+#include <gtest/gtest.h>
+
+#include "analytic_scans.hpp"
+#include "oto/planner/graph_search.hpp"
+#include "oto/planner/traversability.hpp"
+
+namespace oto::planner {
+namespace {
+
+// Lower deck z = 0 for x < 10; a 12 % ramp from x = 10 to 39.2 up to 3.5 m;
+// the upper deck (a slab 0.5 m thick) beyond, and a slab over the lower deck
+// at x < 8 (so the lower deck lies under another level). Corridor 6 m wide.
+struct TwoDecks {
+  testing::AnalyticWorld world;
+  static constexpr double kRise = 3.5, kX0 = 10.0, kX1 = 10.0 + 3.5 / 0.12;
+  TwoDecks(bool block_ramp = false) {
+    world.ramps.push_back({kX0, kX1, 0, 6, 0, kRise});
+    world.boxes.emplace_back(Eigen::Vector3d(kX1, 0, kRise - 0.5), Eigen::Vector3d(kX1 + 15, 6, kRise));
+    world.boxes.emplace_back(Eigen::Vector3d(-5, 0, kRise - 0.5), Eigen::Vector3d(8, 6, kRise));
+    world.boxes.emplace_back(Eigen::Vector3d(-5, -0.3, 0), Eigen::Vector3d(kX1 + 15, 0, 6));  // side walls
+    world.boxes.emplace_back(Eigen::Vector3d(-5, 6, 0), Eigen::Vector3d(kX1 + 15, 6.3, 6));
+    if (block_ramp) world.boxes.emplace_back(Eigen::Vector3d(20, 0, 0), Eigen::Vector3d(20.3, 6, 6));
+  }
+  double ground(double x) const {
+    if (x < kX0) return 0.0;
+    if (x > kX1) return kRise;
+    return world.ramps[0].height(x);
+  }
+};
+
+OccupancyMap::Config map_config() {
+  OccupancyMap::Config c;
+  c.resolution_m = 0.3;
+  c.bounds_W = Eigen::AlignedBox3d(Eigen::Vector3d(-6, -1, -1), Eigen::Vector3d(56, 7, 7));
+  c.z_shift_m = OccupancyMap::z_shift_for_ground(0.0, 0.3);
+  return c;
+}
+
+void drive_and_map(const TwoDecks& w, OccupancyMap& map, double x_end) {
+  for (double x = 1.0; x <= x_end; x += 1.0) map.insert(testing::lidar_scan(w.world, {x, 3.0, w.ground(x) + 0.75}));
+}
+
+TEST(Traversability, RampJoinsTheDecks) {
+  const TwoDecks w;
+  OccupancyMap map(map_config());
+  drive_and_map(w, map, 52.0);
+  const TraversabilityMap trav(map, TraversabilityMap::Config{});
+  const auto start = trav.floor_near({2, 3, 0.3}, 1.0, 0.6);
+  const auto goal = trav.floor_near({50, 3, 3.8}, 1.0, 0.6);
+  ASSERT_TRUE(start && goal);
+  EXPECT_NEAR(trav.base_W(*start).z(), 0.0, 0.16);
+  EXPECT_NEAR(trav.base_W(*goal).z(), 3.5, 0.16);
+  // The lower deck under the slab is still a floor of its own level.
+  const auto under = trav.floor_near({4, 3, 1.0}, 1.5, 0.0);
+  ASSERT_TRUE(under);
+  EXPECT_NEAR(trav.base_W(*under).z(), 0.0, 0.16);
+
+  const auto path = astar(trav, *start, *goal);
+  ASSERT_TRUE(path);
+  // Analytic shortest length along the corridor: flat + ramp + flat.
+  const double ramp = std::hypot(w.kX1 - w.kX0, w.kRise);
+  const double expected = (w.kX0 - 2.0) + ramp + (50.0 - w.kX1);
+  EXPECT_GT(path->length_m, expected - 0.3);
+  EXPECT_LT(path->length_m, expected * 1.08);  // 8-connected grid paths are a bit longer
+  // Height along the path never jumps by more than one cell.
+  for (size_t i = 1; i < path->cells.size(); ++i)
+    EXPECT_LE(std::abs(trav.base_W(path->cells[i]).z() - trav.base_W(path->cells[i - 1]).z()), 0.3 + 1e-9);
+  // Dijkstra agrees with A*.
+  const DistanceField field(trav, *start, 200.0);
+  ASSERT_TRUE(field.distance_m(*goal));
+  EXPECT_NEAR(*field.distance_m(*goal), path->length_m, 1e-9);
+}
+
+TEST(Traversability, WallAcrossTheRampCutsTheDecksApart) {
+  const TwoDecks w(/*block_ramp=*/true);
+  OccupancyMap map(map_config());
+  drive_and_map(w, map, 19.0);  // up to the wall
+  for (double x = 22.0; x <= 52.0; x += 1.0) map.insert(testing::lidar_scan(w.world, {x, 3.0, w.ground(x) + 0.75}));
+  const TraversabilityMap trav(map, TraversabilityMap::Config{});
+  const auto start = trav.floor_near({2, 3, 0.3}, 1.0, 0.6);
+  const auto goal = trav.floor_near({50, 3, 3.8}, 1.0, 0.6);
+  ASSERT_TRUE(start && goal);
+  EXPECT_FALSE(astar(trav, *start, *goal).has_value());
+}
+
+TEST(Traversability, KeepsClearOfWalls) {
+  const TwoDecks w;
+  OccupancyMap map(map_config());
+  drive_and_map(w, map, 9.0);
+  const TraversabilityMap trav(map, TraversabilityMap::Config{});
+  // Cells within footprint + margin (0.45 m) of the side wall at y = 0 are not traversable.
+  const auto near_wall = map.index_W({5, 0.15, 0.0});
+  const auto mid = map.index_W({5, 3.0, 0.0});
+  ASSERT_TRUE(near_wall && mid);
+  EXPECT_FALSE(trav.is_traversable(*near_wall));
+  EXPECT_TRUE(trav.is_traversable(*mid));
+}
+
+}  // namespace
+}  // namespace oto::planner
