@@ -42,6 +42,11 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
       subspaces_(config.map.bounds_W, config.subspaces),
       roadmap_(config.roadmap),
       solver_(config.atsp),
+      local_solver_([&] {
+        AtspSolver::Config a = config.atsp;
+        a.max_kicks = config.local_tour_kicks;  // ten tours per cycle: keep each cheap
+        return a;
+      }()),
       rng_(config.seed) {}
 
 void ExplorationPlanner::add_scan(const Scan& scan) {
@@ -94,7 +99,7 @@ std::optional<Path> ExplorationPlanner::path_through(const std::vector<size_t>& 
   return smooth(all);
 }
 
-PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double /*t_s*/) {
+PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   const auto t_start = Clock::now();
   PlanResult result;
   trav_.invalidate();
@@ -119,11 +124,17 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double /*t_s*/) {
   const DistanceField robot_field(trav_, *robot_floor, reach);
   const LocalViewpoints local = build_viewpoints(trav_, coverage_, frontiers_, robot_field, base, config_.viewpoints);
   result.viewpoint_candidates = local.num_candidates;
-  // Give up on what the robot stands next to but cannot get.
-  for (const Viewpoint& v : local.viewpoints)
-    if ((v.base_W - base).norm() < 0.8)
-      for (int t : v.targets)
-        for (size_t c : local.targets[t].cells) coverage_.give_up(c);
+  result.target_blocks = local.targets.size();
+  for (const auto& t : local.targets) result.target_weight += t.weight;
+  // Give up on targets the map says the robot sees from where it stands, but
+  // which its scans have not covered after a few cycles (the map's line of
+  // sight and a block's cells are approximations of what the sensor gets).
+  const Eigen::Vector3d eye = base + Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m);
+  for (const TargetBlock& t : local.targets) {
+    if (!sees(map_, eye, t.position_W, coverage_.coverage_range_m(), config_.viewpoints)) continue;
+    if (++seen_from_robot_[t.cell] >= kGiveUpCycles)
+      for (size_t c : t.cells) coverage_.give_up(c);
+  }
   result.times.viewpoints_ms = ms_since(t0);
 
   t0 = Clock::now();
@@ -176,8 +187,14 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double /*t_s*/) {
     const auto key = std::minmax(a, b);
     auto it = pair_cache.find(key);
     if (it == pair_cache.end()) {
-      const auto path = astar(trav_, a, b, 50'000);
-      it = pair_cache.emplace(key, path ? path->length_m : 1e6).first;
+      const Eigen::Vector3d pa = trav_.base_W(a), pb = trav_.base_W(b);
+      double d = (pa - pb).norm();
+      if (!straight_traversable(trav_, pa, pb)) {
+        // Bounded search: a detour this long is priced as twice the distance.
+        const auto path = astar(trav_, a, b, 4'000);
+        d = path ? path->length_m : 2.0 * d;
+      }
+      it = pair_cache.emplace(key, d).first;
     }
     return it->second;
   };
@@ -186,15 +203,38 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double /*t_s*/) {
     costs.to_exit = [&, g](int i) { return (local.viewpoints[i].base_W - g).norm(); };
   }
   const UtilityFn gain_only = [](const Viewpoint&, double marginal) { return marginal; };
-  const auto tour = select_local_tour(local, config_.selection, gain_only, costs, solver_, rng_);
+  const auto tour = select_local_tour(local, config_.selection, gain_only, costs, local_solver_, rng_);
   result.times.selection_ms = ms_since(t0);
 
   t0 = Clock::now();
   if (tour && !tour->viewpoints.empty()) {
     result.selected_viewpoints = tour->viewpoints.size();
+    result.tour_gain = tour->covered_gain;
+    // Commit to the first viewpoint until it is reached (or 20 s pass, or it
+    // becomes unreachable): the randomized covers and the open tour's free end
+    // differ from cycle to cycle, and following a new first stop every second
+    // makes the vehicle dither between equally good directions.
+    std::optional<size_t> committed;
+    if (committed_goal_ && t_s - commit_time_s_ < 20.0 && robot_field.distance_m(*committed_goal_)) {
+      if ((trav_.base_W(*committed_goal_) - base).norm() < 0.5) {
+        // Reached: whatever it promised and the scans from here did not
+        // deliver is given up, so the next cover does not send the robot back.
+        for (const Viewpoint& v : local.viewpoints)
+          if (v.floor_cell == *committed_goal_)
+            for (int t : v.targets)
+              for (size_t c : local.targets[t].cells) coverage_.give_up(c);
+      } else {
+        committed = committed_goal_;
+      }
+    }
     std::vector<size_t> stops{*robot_floor};
-    for (size_t k = 0; k < std::min<size_t>(3, tour->viewpoints.size()); ++k)
-      stops.push_back(local.viewpoints[tour->viewpoints[k]].floor_cell);
+    if (committed) stops.push_back(*committed);
+    for (size_t k = 0; k < tour->viewpoints.size() && stops.size() < 4; ++k) {
+      const Viewpoint& v = local.viewpoints[tour->viewpoints[k]];
+      if (!committed || (v.base_W - trav_.base_W(*committed)).norm() > 1.0) stops.push_back(v.floor_cell);
+    }
+    if (!committed || *committed != stops[1]) commit_time_s_ = t_s;
+    committed_goal_ = stops[1];
     const auto first = robot_field.path_to(stops[1]);
     std::vector<size_t> cells = first ? first->cells : std::vector<size_t>{};
     for (size_t k = 2; k < stops.size() && first; ++k) {
@@ -206,6 +246,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double /*t_s*/) {
     result.mode = "local";
     stuck_cycles_ = 0;
   } else {
+    committed_goal_.reset();
     // Nothing to see here: drive to the global goal, skipping unreachable ones.
     bool routed = false;
     for (int attempt = 0; attempt < 3 && global_goal && !routed; ++attempt) {

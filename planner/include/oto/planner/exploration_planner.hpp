@@ -8,6 +8,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "oto/planner/atsp.hpp"
@@ -36,6 +37,7 @@ struct ExplorationConfig {
   AtspSolver::Config atsp;
   double frontier_window_m = 60.0;    // full-map frontier detection window (TARE: rolling grid)
   int frontier_cluster_min_cells = 8;
+  int local_tour_kicks = 150;         // ATSP effort per local tour (10 tours per cycle)
   uint64_t seed = 1;
   void validate() const;
 };
@@ -54,6 +56,9 @@ struct PlanResult {
   size_t viewpoint_candidates = 0;
   size_t selected_viewpoints = 0;
   size_t exploring_subspaces = 0;
+  size_t target_blocks = 0;
+  double target_weight = 0;    // uncovered surface + frontier cells in the horizon
+  double tour_gain = 0;
   std::string mode;          // "local", "global", "done", "stuck"
 };
 
@@ -79,9 +84,14 @@ class ExplorationPlanner {
   Subspaces subspaces_;
   Roadmap roadmap_;
   AtspSolver solver_;
+  AtspSolver local_solver_;
   std::mt19937_64 rng_;
+  static constexpr int kGiveUpCycles = 3;
+  std::unordered_map<size_t, int> seen_from_robot_;  // target cell -> cycles seen from the robot
   std::vector<size_t> frontiers_;  // sorted grid indices
   int stuck_cycles_ = 0;
+  std::optional<size_t> committed_goal_;  // floor cell of the viewpoint being driven to
+  double commit_time_s_ = 0.0;
 };
 
 }  // namespace oto::planner

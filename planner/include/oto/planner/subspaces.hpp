@@ -21,7 +21,7 @@ class Subspaces {
   struct Config {
     double cell_size_m = 6.0;     // TARE: horizon / 5
     double cell_height_m = 10.0;  // one layer for single-level worlds; deck spacing for garages
-    double min_gain = 3.0;        // a viewpoint at least this good keeps its cell exploring
+    double min_gain = 15.0;       // a viewpoint at least this good keeps its cell exploring
     void validate() const;
   };
   Subspaces(const Eigen::AlignedBox3d& bounds_W, const Config& config);

@@ -17,7 +17,7 @@ namespace oto::planner {
 struct SelectionConfig {
   int tries = 10;               // TARE: 10
   int random_pool = 3;          // later tries pick uniformly among the best few
-  double min_gain = 3.0;        // stop covering when the best marginal gain falls below
+  double min_gain = 15.0;       // stop covering when the best marginal gain (cells) falls below
   void validate() const;
 };
 
