@@ -90,13 +90,15 @@ Path ExplorationPlanner::smooth(const std::vector<size_t>& cells) const {
 }
 
 std::optional<Path> ExplorationPlanner::path_through(const std::vector<size_t>& floor_cells) const {
-  std::vector<size_t> all;
+  Path path;
   for (size_t k = 1; k < floor_cells.size(); ++k) {
     const auto leg = astar(trav_, floor_cells[k - 1], floor_cells[k], 400'000);
     if (!leg) return std::nullopt;
-    all.insert(all.end(), leg->cells.begin() + (all.empty() ? 0 : 1), leg->cells.end());
+    const Path part = smooth(leg->cells);
+    path.waypoints_W.insert(path.waypoints_W.end(), part.waypoints_W.begin() + (path.empty() ? 0 : 1),
+                            part.waypoints_W.end());
   }
-  return smooth(all);
+  return path;
 }
 
 PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
@@ -235,14 +237,18 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     }
     if (!committed || *committed != stops[1]) commit_time_s_ = t_s;
     committed_goal_ = stops[1];
-    const auto first = robot_field.path_to(stops[1]);
-    std::vector<size_t> cells = first ? first->cells : std::vector<size_t>{};
-    for (size_t k = 2; k < stops.size() && first; ++k) {
-      const auto leg = astar(trav_, stops[k - 1], stops[k], 100'000);
-      if (!leg) break;
-      cells.insert(cells.end(), leg->cells.begin() + 1, leg->cells.end());
+    // Legs are smoothed one by one: string pulling across a stop would cut
+    // the viewpoint itself out of the path.
+    if (const auto first = robot_field.path_to(stops[1])) {
+      result.path = smooth(first->cells);
+      for (size_t k = 2; k < stops.size(); ++k) {
+        const auto leg = astar(trav_, stops[k - 1], stops[k], 100'000);
+        if (!leg) break;
+        const Path more = smooth(leg->cells);
+        result.path.waypoints_W.insert(result.path.waypoints_W.end(), more.waypoints_W.begin() + 1,
+                                       more.waypoints_W.end());
+      }
     }
-    result.path = smooth(cells);
     result.mode = "local";
     stuck_cycles_ = 0;
   } else {

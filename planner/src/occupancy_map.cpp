@@ -2,6 +2,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -36,6 +37,13 @@ OccupancyMap::OccupancyMap(const Config& config)
                     config_.resolution_m);
   cells_.assign(grid_.size(), static_cast<uint8_t>(CellState::kUnknown));
   hit_.assign(grid_.size(), 0);
+  hit_offset_.assign(grid_.size(), {128, 128, 128});
+}
+
+Eigen::Vector3d OccupancyMap::surface_W(size_t index) const {
+  const auto& o = hit_offset_[index];
+  const Eigen::Vector3d frac(o[0] / 255.0 - 0.5, o[1] / 255.0 - 0.5, o[2] / 255.0 - 0.5);
+  return center_W(index) + frac * config_.resolution_m;
 }
 
 OccupancyMap::~OccupancyMap() = default;
@@ -93,6 +101,9 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
     const auto idx = index_W(p_W.cast<double>());
     if (!idx || hit_[*idx]) continue;
     hit_[*idx] = 1;
+    const Eigen::Vector3d frac = (p_W.cast<double>() - center_W(*idx)) / config_.resolution_m;
+    for (int a = 0; a < 3; ++a)
+      hit_offset_[*idx][a] = static_cast<uint8_t>(std::lround(std::clamp(frac[a] + 0.5, 0.0, 1.0) * 255.0));
     set(*idx, CellState::kOccupied);
   }
   for (auto it = tree_->changedKeysBegin(); it != tree_->changedKeysEnd(); ++it) {

@@ -18,8 +18,10 @@ TraversabilityMap::TraversabilityMap(const OccupancyMap& map, const Config& conf
   config_.validate();
   const double res = map.resolution_m();
   body_cells_ = std::max(1, static_cast<int>(std::ceil(config_.body_height_m / res - 1e-9)));
-  // Cells whose centre lies within the clearance radius of the column centre.
-  const double r = (config_.footprint_radius_m + config_.safety_margin_m) / res;
+  // Cells that can hold a surface point within the clearance radius of the
+  // column centre (the exact distance is checked against the surface point).
+  clearance_m_ = config_.footprint_radius_m + config_.safety_margin_m;
+  const double r = clearance_m_ / res + 0.5 * std::sqrt(2.0);
   const int n = static_cast<int>(std::ceil(r));
   for (int dy = -n; dy <= n; ++dy)
     for (int dx = -n; dx <= n; ++dx)
@@ -73,9 +75,14 @@ bool TraversabilityMap::compute_traversable(size_t cell) const {
   const auto l = map_.grid().local(cell);
   // Occupied cells up to one step above the floor are ground (a ramp rising
   // into the next layer, a kerb); above that they are obstacles.
+  const Eigen::Vector2d centre = map_.center_W(cell).head<2>();
+  const auto& g = map_.grid();
   for (int dz = 1 + config_.max_step_cells; dz <= body_cells_; ++dz)
-    for (const auto& d : disk_)
-      if (map_.state_local(l.x() + d[0], l.y() + d[1], l.z() + dz) == CellState::kOccupied) return false;
+    for (const auto& d : disk_) {
+      const int64_t x = l.x() + d[0], y = l.y() + d[1], z = l.z() + dz;
+      if (map_.state_local(x, y, z) != CellState::kOccupied) continue;
+      if ((map_.surface_W(g.index_of_local(x, y, z)).head<2>() - centre).norm() < clearance_m_) return false;
+    }
   return true;
 }
 

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -77,6 +78,10 @@ class OccupancyMap {
                                          : CellState::kUnknown;
   }
   double resolution_m() const { return config_.resolution_m; }
+  // Where in the cell the first return landed (cell centre if the cell was
+  // never hit): surfaces are known far better than the cell size, which
+  // matters for clearance in doorways as wide as four cells.
+  Eigen::Vector3d surface_W(size_t index) const;
   size_t num_known_cells() const { return known_; }
   // Writes the OctoMap as a binary (.bt) file; throws std::runtime_error on failure.
   void save(const std::string& path) const;
@@ -89,6 +94,7 @@ class OccupancyMap {
   VoxelGrid grid_;
   std::vector<uint8_t> cells_;  // CellState per grid cell
   std::vector<uint8_t> hit_;    // 1 once a return landed in the cell
+  std::vector<std::array<uint8_t, 3>> hit_offset_;  // first return within the cell, 1/255ths
   std::vector<size_t> changed_;
   std::vector<size_t> pending_;  // footprint changes not yet reported
   size_t known_ = 0;

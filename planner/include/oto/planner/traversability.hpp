@@ -55,6 +55,7 @@ class TraversabilityMap {
   Config config_;
   int body_cells_;
   int fill_cells_;
+  double clearance_m_;
   std::vector<std::array<int, 2>> disk_;  // footprint offsets
   mutable std::vector<uint8_t> cache_;    // 0 unknown, 1 no, 2 yes
 };
