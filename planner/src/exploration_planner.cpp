@@ -209,7 +209,20 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   result.times.selection_ms = ms_since(t0);
 
   t0 = Clock::now();
-  if (tour && !tour->viewpoints.empty()) {
+  // A global route, once taken, is kept until its goal is reached (or 90 s
+  // pass, or it stops being worth it): small local gains found on the way
+  // would otherwise pull the robot back and forth between the two modes.
+  if (global_commit_) {
+    const auto g = subspaces_.goal(*global_commit_);
+    const bool valid = g && subspaces_.state(*global_commit_) == SubspaceState::kExploring &&
+                       !subspaces_.unreachable(*global_commit_) && t_s - global_commit_time_s_ < 90.0 &&
+                       (trav_.base_W(*g) - base).norm() > 2.0;
+    if (!valid) global_commit_.reset();
+  }
+  const bool local_worth = tour && !tour->viewpoints.empty() &&
+                           (!global_commit_ || tour->covered_gain >= 3.0 * config_.selection.min_gain);
+  if (local_worth) {
+    global_commit_.reset();
     result.selected_viewpoints = tour->viewpoints.size();
     result.tour_gain = tour->covered_gain;
     // Commit to the first viewpoint until it is reached (or 20 s pass, or it
@@ -253,7 +266,13 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     stuck_cycles_ = 0;
   } else {
     committed_goal_.reset();
-    // Nothing to see here: drive to the global goal, skipping unreachable ones.
+    // Nothing (worth it) to see here: drive to the global goal, skipping unreachable ones.
+    if (global_commit_) {
+      global_goal = global_commit_;
+    } else if (global_goal) {
+      global_commit_ = global_goal;
+      global_commit_time_s_ = t_s;
+    }
     bool routed = false;
     for (int attempt = 0; attempt < 3 && global_goal && !routed; ++attempt) {
       const size_t goal = *subspaces_.goal(*global_goal);
@@ -265,6 +284,8 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
         global_goal.reset();
         const auto left = subspaces_.exploring();
         if (!left.empty()) global_goal = left.front();
+        global_commit_ = global_goal;
+        global_commit_time_s_ = t_s;
       }
     }
     if (routed) {

@@ -22,4 +22,11 @@ diff <(strip "$T/a/summary.json") <(strip "$T/b/summary.json") || { echo "FAIL: 
 if cmp -s "$T/a/metrics.csv" "$T/c/metrics.csv" && cmp -s "$T/a/trajectory.csv" "$T/c/trajectory.csv"; then
   echo "note: seed 8 gave identical metrics and trajectory (noise below the logged precision)"
 fi
+# The planner closed loop: same seed, same trajectory and summary.
+"$BIN" --world "$SRC/worlds/mini.yaml" --method tare --seed 3 --out "$T/p1" --cache-dir "$T/cache" --no-render > /dev/null
+"$BIN" --world "$SRC/worlds/mini.yaml" --method tare --seed 3 --out "$T/p2" --cache-dir "$T/cache" --no-render > /dev/null
+cmp "$T/p1/trajectory.csv" "$T/p2/trajectory.csv" || { echo "FAIL: tare trajectory differs between identical runs"; exit 1; }
+diff <(cut -d, -f1-4 "$T/p1/metrics.csv") <(cut -d, -f1-4 "$T/p2/metrics.csv") > /dev/null || { echo "FAIL: tare metrics differ"; exit 1; }
+diff <(grep -vE '"wall_time_s"|"median"|"p95"' "$T/p1/summary.json") <(grep -vE '"wall_time_s"|"median"|"p95"' "$T/p2/summary.json") \
+  || { echo "FAIL: tare summary differs"; exit 1; }
 echo "identical: metrics.csv (minus planner_ms) trajectory.csv trajectory.png summary.json (minus wall_time_s)"

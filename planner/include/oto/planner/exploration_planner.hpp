@@ -92,6 +92,8 @@ class ExplorationPlanner {
   int stuck_cycles_ = 0;
   std::optional<size_t> committed_goal_;  // floor cell of the viewpoint being driven to
   double commit_time_s_ = 0.0;
+  std::optional<size_t> global_commit_;  // subspace being driven to in global mode
+  double global_commit_time_s_ = 0.0;
 };
 
 }  // namespace oto::planner

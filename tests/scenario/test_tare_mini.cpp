@@ -1,0 +1,33 @@
+// Closed loop on the mini world: the TARE-style planner explores it to
+// completion, judged by the simulator's ground truth.
+
+#include <gtest/gtest.h>
+
+#include "oto/sim/scenario.hpp"
+#include "planner_driver.hpp"
+
+namespace oto {
+namespace {
+
+TEST(TareMini, ExploresToCompletionWithoutCollisions) {
+  sim::Scenario scenario(std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml", sim::RunConfig{});
+  scenario.ground_truth({});
+  planner::ExplorationConfig config;
+  config.map.bounds_W = scenario.spec().bounds_W;
+  apps::PlannerDriver driver(config, scenario.start());
+  const sim::RunResult r = sim::run_simulation(scenario.sim_world(), scenario.config().vehicle,
+                                               scenario.config().sim, driver, 1);
+  EXPECT_EQ(r.status, sim::RunStatus::kComplete);
+  EXPECT_GE(r.coverage, 0.95);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_LT(r.exploration_time_s, 600.0);
+  RecordProperty("distance_m", std::to_string(r.distance_m));
+  RecordProperty("exploration_time_s", std::to_string(r.exploration_time_s));
+  RecordProperty("coverage", std::to_string(r.coverage));
+  // The planner never saw the mesh: its map is built from scans alone, and
+  // it declared completion with the simulator agreeing on coverage.
+  EXPECT_GT(driver.planner().map().num_known_cells(), 10000u);
+}
+
+}  // namespace
+}  // namespace oto
