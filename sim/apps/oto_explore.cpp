@@ -163,6 +163,7 @@ int run(const Args& args) {
   sim::RunOutput out(args.out);
   out.write_metrics(result);
   out.write_trajectory(result);
+  out.write_collisions(result);
   sim::JsonObject summary = sim::make_summary({scenario.spec().name, args.method, args.seed}, result);
   sim::JsonObject truth;
   truth.add("observable_voxels", static_cast<uint64_t>(gt.num_observable))

@@ -65,6 +65,18 @@ void RunOutput::write_metrics(const RunResult& r) const {
   write_text("metrics.csv", text);
 }
 
+void RunOutput::write_collisions(const RunResult& r) const {
+  if (r.collision_events.empty()) return;
+  std::string text = "t,x,y,z\n";
+  char line[128];
+  for (const auto& c : r.collision_events) {
+    std::snprintf(line, sizeof(line), "%.3f,%.4f,%.4f,%.4f\n", c.t_s, c.position_W.x(), c.position_W.y(),
+                  c.position_W.z());
+    text += line;
+  }
+  write_text("collisions.csv", text);
+}
+
 void RunOutput::write_trajectory(const RunResult& r) const {
   std::string text = "t,x,y,z,yaw\n";
   char line[160];

@@ -97,7 +97,10 @@ RunResult run_simulation(const SimWorld& world, const VehicleConfig& vehicle_con
     }
     if (now >= cap_us) { r.status = RunStatus::kTimeCap; break; }
 
+    const int contacts_before = vehicle.collision_events();
     if (vehicle.step(dt_us * 1e-6) == StepOutcome::kMoved && first_move_us < 0) first_move_us = now;
+    if (vehicle.collision_events() != contacts_before)
+      r.collision_events.push_back({t, vehicle.state().pose.position_W});
     const Eigen::Vector3d& p = vehicle.state().pose.position_W;
     if ((p - last_counted).norm() >= config.distance_step_m) {
       r.distance_m += (p - last_counted).norm();

@@ -22,7 +22,7 @@ class TraversabilityMap {
   struct Config {
     double body_height_m = 1.0;       // no occupied cells up to here above the floor
     double footprint_radius_m = 0.3;
-    double safety_margin_m = 0.15;    // clearance beyond the footprint
+    double safety_margin_m = 0.25;    // clearance beyond the footprint (the follower cuts corners)
     int max_step_cells = 1;
     double floor_fill_m = 3.0;        // unseen floor is filled between known floor this close
     void validate() const;

@@ -32,6 +32,8 @@ class RunOutput {
   const std::filesystem::path& staging() const { return staging_; }
   void write_metrics(const RunResult& result) const;
   void write_trajectory(const RunResult& result) const;
+  // collisions.csv (t, x, y, z of each contact), only if there were any.
+  void write_collisions(const RunResult& result) const;
   void write_text(const std::string& name, const std::string& text) const;
   // Replaces out_dir (if it exists) by the staging folder.
   void commit();

@@ -53,6 +53,7 @@ struct RunResult {
   std::vector<TrajectorySample> trajectory;
   std::vector<double> trajectory_yaw_rad;
   std::vector<Eigen::Vector3f> render_points_W;
+  std::vector<TrajectorySample> collision_events;  // where and when the body touched the mesh
 };
 
 struct SimWorld {
