@@ -1,6 +1,7 @@
 #pragma once
 // Small helpers shared by the command-line programs.
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -32,6 +33,24 @@ inline uint64_t parse_seed(const std::string& text) {
   if (used != text.size() || text.empty() || text[0] == '-')
     throw UsageError("--seed: expected a non-negative integer, got '" + text + "'");
   return v;
+}
+
+// Runs a program body and maps errors to the exit codes of all our programs:
+// 2 with one line for bad use or bad input, 1 for internal errors.
+template <class InputError, class Body>
+int guarded_main(const char* program, const char* usage, Body&& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "%s: %s\n%s", program, e.what(), usage);
+    return 2;
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: %s\n", program, e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", program, e.what());
+    return 1;
+  }
 }
 
 }  // namespace oto::apps

@@ -196,16 +196,5 @@ int run(const Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(parse(argc, argv));
-  } catch (const apps::UsageError& e) {
-    std::fprintf(stderr, "oto_explore: %s\n%s", e.what(), kUsage);
-    return 2;
-  } catch (const sim::InputError& e) {
-    std::fprintf(stderr, "oto_explore: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "oto_explore: internal error: %s\n", e.what());
-    return 1;
-  }
+  return apps::guarded_main<sim::InputError>("oto_explore", kUsage, [&] { return run(parse(argc, argv)); });
 }

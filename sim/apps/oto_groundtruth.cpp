@@ -56,16 +56,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const apps::UsageError& e) {
-    std::fprintf(stderr, "oto_groundtruth: %s\n%s", e.what(), kUsage);
-    return 2;
-  } catch (const sim::InputError& e) {
-    std::fprintf(stderr, "oto_groundtruth: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "oto_groundtruth: internal error: %s\n", e.what());
-    return 1;
-  }
+  return apps::guarded_main<sim::InputError>("oto_groundtruth", kUsage, [&] { return run(argc, argv); });
 }
