@@ -290,10 +290,12 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     }
     if (routed) {
       result.mode = "global";
-    } else if (subspaces_.exploring().empty()) {
+    } else if (subspaces_.exploring().empty() && subspaces_.num_unreachable() == 0) {
       result.status = PlanStatus::kDone;
       result.mode = "done";
     } else {
+      // Exploring space is left that the robot cannot get to: say so.
+      result.unreachable_subspaces = subspaces_.num_unreachable();
       result.status = PlanStatus::kStuck;
       result.mode = "stuck";
     }

@@ -99,3 +99,13 @@ std::vector<size_t> Subspaces::exploring() const {
 }
 
 }  // namespace oto::planner
+
+namespace oto::planner {
+
+size_t Subspaces::num_unreachable() const {
+  size_t n = 0;
+  for (size_t c = 0; c < state_.size(); ++c) n += state_[c] == SubspaceState::kExploring && unreachable_[c];
+  return n;
+}
+
+}  // namespace oto::planner

@@ -44,6 +44,8 @@ class Subspaces {
   std::optional<size_t> cell_of(const Eigen::Vector3d& p_W) const;
   // Exploring cells with a goal that were not found unreachable.
   std::vector<size_t> exploring() const;
+  // Exploring cells the robot found it cannot reach.
+  size_t num_unreachable() const;
 
  private:
   Config config_;
