@@ -122,3 +122,22 @@ TEST_F(InputErrors, RunConfigErrors) {
 
 }  // namespace
 }  // namespace oto::sim
+
+namespace oto::sim {
+namespace {
+
+TEST(CommittedConfigs, EveryFileInConfigsLoads) {
+  size_t n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(OTO_SOURCE_DIR) / "configs")) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(load_run_config({e.path()})) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 2u);
+  const RunConfig real = load_run_config({std::filesystem::path(OTO_SOURCE_DIR) / "configs" / "lidar_vlp16_real.yaml"});
+  EXPECT_EQ(real.lidar.azimuth_samples, 1800);
+  EXPECT_DOUBLE_EQ(real.lidar.rate_hz, 10.0);
+}
+
+}  // namespace
+}  // namespace oto::sim
