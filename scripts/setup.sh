@@ -21,7 +21,7 @@ PACKAGES=(
   cmake make g++ pkg-config
   libeigen3-dev libembree-dev libassimp-dev liboctomap-dev libpcl-dev
   libosmesa6-dev libyaml-cpp-dev libpng-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libbenchmark-dev
   assimp-testmodels
 )
 
