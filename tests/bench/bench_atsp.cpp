@@ -17,27 +17,15 @@
 
 #include "oto/planner/atsp.hpp"
 #include "oto/planner/tsplib.hpp"
+#include "atsp_instances.hpp"
 
 namespace {
 
 using oto::planner::AtspProblem;
 using oto::planner::AtspSolution;
 using oto::planner::AtspSolver;
-
-int uniform_int(std::mt19937_64& rng, int lo, int hi) {
-  return lo + static_cast<int>(rng() % static_cast<uint64_t>(hi - lo + 1));
-}
-
-AtspProblem euclidean_asymmetric(int n, uint64_t seed, int noise) {
-  std::mt19937_64 rng(seed);
-  std::vector<double> x(n), y(n);
-  for (int i = 0; i < n; ++i) x[i] = uniform_int(rng, 0, 1000), y[i] = uniform_int(rng, 0, 1000);
-  AtspProblem p{n, std::vector<double>(static_cast<size_t>(n) * n, 0.0)};
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      if (i != j) p.at(i, j) = std::round(std::hypot(x[i] - x[j], y[i] - y[j])) + uniform_int(rng, 0, noise);
-  return p;
-}
+using oto::planner::testing::euclidean_asymmetric;
+using oto::planner::testing::uniform_int;
 
 void solve_and_report(benchmark::State& state, const AtspProblem& p, double reference, uint64_t seed) {
   AtspSolver::Config config;

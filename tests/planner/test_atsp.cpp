@@ -15,37 +15,23 @@
 
 #include "oto/planner/atsp.hpp"
 #include "oto/planner/tsplib.hpp"
+#include "atsp_instances.hpp"
 
 using oto::planner::AtspProblem;
 using oto::planner::AtspSolution;
 using oto::planner::AtspSolver;
+using oto::planner::testing::euclidean_asymmetric;
+using oto::planner::testing::uniform_int;
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// Integer in [lo, hi] with our own mapping (identical on every standard library).
-int uniform_int(std::mt19937_64& rng, int lo, int hi) {
-  return lo + static_cast<int>(rng() % static_cast<uint64_t>(hi - lo + 1));
-}
 
 AtspProblem random_problem(int n, uint64_t seed, int lo = 1, int hi = 100) {
   std::mt19937_64 rng(seed);
   AtspProblem p{n, std::vector<double>(static_cast<size_t>(n) * n)};
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) p.at(i, j) = i == j ? kInf : uniform_int(rng, lo, hi);
-  return p;
-}
-
-// ftv-like: Euclidean distances plus an independent asymmetric surcharge per arc.
-AtspProblem euclidean_asymmetric(int n, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<double> x(n), y(n);
-  for (int i = 0; i < n; ++i) x[i] = uniform_int(rng, 0, 1000), y[i] = uniform_int(rng, 0, 1000);
-  AtspProblem p{n, std::vector<double>(static_cast<size_t>(n) * n, 0.0)};
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      if (i != j) p.at(i, j) = std::round(std::hypot(x[i] - x[j], y[i] - y[j])) + uniform_int(rng, 0, 200);
   return p;
 }
 
