@@ -263,7 +263,6 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
       }
     }
     result.mode = "local";
-    stuck_cycles_ = 0;
   } else {
     committed_goal_.reset();
     // Nothing (worth it) to see here: drive to the global goal, skipping unreachable ones.

@@ -90,7 +90,6 @@ class ExplorationPlanner {
   static constexpr int kGiveUpCycles = 3;
   std::unordered_map<size_t, int> seen_from_robot_;  // target cell -> cycles seen from the robot
   std::vector<size_t> frontiers_;  // sorted grid indices
-  int stuck_cycles_ = 0;
   std::optional<size_t> committed_goal_;  // floor cell of the viewpoint being driven to
   double commit_time_s_ = 0.0;
   std::optional<size_t> global_commit_;  // subspace being driven to in global mode
