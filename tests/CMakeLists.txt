@@ -47,9 +47,12 @@ oto_test(test_worlds sim/test_worlds.cpp)
 add_test(NAME cli_worldgen COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/worldgen.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 include(${CMAKE_CURRENT_SOURCE_DIR}/planner/tsp.cmake)
 
-# Closed-loop scenarios: where simulator and planner meet (as in the apps).
+# Where simulator and planner meet (as in the apps): planner parameters from
+# YAML, and closed-loop scenarios.
+oto_test(test_planner_config sim/test_planner_config.cpp)
+target_link_libraries(test_planner_config PRIVATE oto_app_config)
+
 add_executable(test_tare_mini scenario/test_tare_mini.cpp)
-target_link_libraries(test_tare_mini PRIVATE oto_sim oto_planner GTest::gtest_main oto_warnings)
-target_include_directories(test_tare_mini PRIVATE ${PROJECT_SOURCE_DIR}/sim/apps)
+target_link_libraries(test_tare_mini PRIVATE oto_app_config oto_sim oto_planner GTest::gtest_main oto_warnings)
 target_compile_definitions(test_tare_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_tare_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

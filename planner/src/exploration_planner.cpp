@@ -27,6 +27,7 @@ void ExplorationConfig::validate() const {
   atsp.validate();
   if (!(frontier_window_m > 0.0)) throw std::invalid_argument("frontier_window_m: must be > 0");
   if (frontier_cluster_min_cells < 1) throw std::invalid_argument("frontier_cluster_min_cells: must be >= 1");
+  if (local_tour_kicks < 1) throw std::invalid_argument("local_tour_kicks: must be >= 1");
 }
 
 ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Pose2_5& start)
@@ -38,6 +39,7 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
         return m;
       }()),
       trav_(map_, config.traversability),
+      search_(trav_),
       coverage_(map_, config.coverage),
       subspaces_(config.map.bounds_W, config.subspaces),
       roadmap_(config.roadmap),
@@ -77,22 +79,29 @@ Path ExplorationPlanner::smooth(const std::vector<size_t>& cells) const {
   if (cells.empty()) return path;
   std::vector<Eigen::Vector3d> pts;
   for (size_t c : cells) pts.push_back(trav_.base_W(c));
-  // String pulling: jump to the farthest point reachable in a straight line.
+  // String pulling: jump to the farthest point reachable in a straight line
+  // that keeps as much clearance as the grid path it replaces (up to the
+  // comfort clearance): shortcuts must not hug the corners the search avoided.
+  const double comfort = trav_.comfort_clearance_m();
   size_t i = 0;
   path.waypoints_W.push_back(pts[0]);
   while (i + 1 < pts.size()) {
-    size_t j = std::min(pts.size() - 1, i + 40);
-    while (j > i + 1 && !straight_traversable(trav_, pts[i], pts[j])) --j;
+    const size_t last = std::min(pts.size() - 1, i + 40);
+    std::vector<double> need(last + 1, comfort);  // need[j]: clearance of the grid path over i..j
+    for (size_t k = i; k <= last; ++k)
+      need[k] = std::min(k == i ? comfort : need[k - 1], trav_.clearance_m(cells[k]));
+    size_t j = last;
+    while (j > i + 1 && !straight_traversable(trav_, pts[i], pts[j], need[j] - 0.02)) --j;
     path.waypoints_W.push_back(pts[j]);
     i = j;
   }
   return path;
 }
 
-std::optional<Path> ExplorationPlanner::path_through(const std::vector<size_t>& floor_cells) const {
+std::optional<Path> ExplorationPlanner::path_through(const std::vector<size_t>& floor_cells) {
   Path path;
   for (size_t k = 1; k < floor_cells.size(); ++k) {
-    const auto leg = astar(trav_, floor_cells[k - 1], floor_cells[k], 400'000);
+    const auto leg = search_.astar(floor_cells[k - 1], floor_cells[k], 400'000);
     if (!leg) return std::nullopt;
     const Path part = smooth(leg->cells);
     path.waypoints_W.insert(path.waypoints_W.end(), part.waypoints_W.begin() + (path.empty() ? 0 : 1),
@@ -193,7 +202,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
       double d = (pa - pb).norm();
       if (!straight_traversable(trav_, pa, pb)) {
         // Bounded search: a detour this long is priced as twice the distance.
-        const auto path = astar(trav_, a, b, 4'000);
+        const auto path = search_.astar(a, b, 4'000);
         d = path ? path->length_m : 2.0 * d;
       }
       it = pair_cache.emplace(key, d).first;
@@ -255,7 +264,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     if (const auto first = robot_field.path_to(stops[1])) {
       result.path = smooth(first->cells);
       for (size_t k = 2; k < stops.size(); ++k) {
-        const auto leg = astar(trav_, stops[k - 1], stops[k], 100'000);
+        const auto leg = search_.astar(stops[k - 1], stops[k], 100'000);
         if (!leg) break;
         const Path more = smooth(leg->cells);
         result.path.waypoints_W.insert(result.path.waypoints_W.end(), more.waypoints_W.begin() + 1,

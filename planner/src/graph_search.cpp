@@ -1,7 +1,9 @@
 #include "oto/planner/graph_search.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <queue>
+#include <stdexcept>
 
 namespace oto::planner {
 
@@ -16,52 +18,74 @@ struct Open {
 };
 using Heap = std::priority_queue<Open, std::vector<Open>, std::greater<Open>>;
 
-GridPath unwind(const std::unordered_map<size_t, size_t>& parent, size_t start, size_t goal, double length) {
+template <class Parent>
+GridPath unwind(const OccupancyMap& map, Parent parent, size_t start, size_t goal, double cost) {
   GridPath p;
-  p.length_m = length;
-  for (size_t c = goal;; c = parent.at(c)) {
+  p.cost_m = cost;
+  for (size_t c = goal;; c = parent(c)) {
     p.cells.push_back(c);
     if (c == start) break;
   }
   std::reverse(p.cells.begin(), p.cells.end());
+  for (size_t k = 1; k < p.cells.size(); ++k)
+    p.length_m += (map.center_W(p.cells[k]) - map.center_W(p.cells[k - 1])).norm();
   return p;
 }
 
 }  // namespace
 
-std::optional<GridPath> astar(const TraversabilityMap& trav, size_t start, size_t goal, size_t max_expansions) {
-  if (!trav.is_traversable(start) || !trav.is_traversable(goal)) return std::nullopt;
-  const auto& map = trav.map();
+std::optional<GridPath> PathSearch::astar(size_t start, size_t goal, size_t max_expansions) {
+  if (!trav_.is_traversable(start) || !trav_.is_traversable(goal)) return std::nullopt;
+  const auto& map = trav_.map();
+  const size_t n_cells = map.grid().size();
+  if (n_cells >= std::numeric_limits<uint32_t>::max()) throw std::length_error("PathSearch: grid too large");
+  if (g_.size() != n_cells) {
+    g_.assign(n_cells, 0.0);
+    parent_.assign(n_cells, 0);
+    stamp_.assign(n_cells, 0);
+    generation_ = 0;
+  }
+  if (++generation_ == 0) {  // wrapped: clear the stamps once
+    std::fill(stamp_.begin(), stamp_.end(), 0);
+    generation_ = 1;
+  }
+  auto seen = [&](size_t c) { return stamp_[c] == generation_; };
   const Eigen::Vector3d goal_W = map.center_W(goal);
-  std::unordered_map<size_t, double> g{{start, 0.0}};
-  std::unordered_map<size_t, size_t> parent{{start, start}};
+  stamp_[start] = generation_;
+  g_[start] = 0.0;
+  parent_[start] = static_cast<uint32_t>(start);
   Heap open;
   open.push({(map.center_W(start) - goal_W).norm(), 0.0, start});
   size_t expansions = 0;
   while (!open.empty() && expansions < max_expansions) {
     const Open cur = open.top();
     open.pop();
-    if (cur.g > g[cur.cell]) continue;  // stale entry
-    if (cur.cell == goal) return unwind(parent, start, goal, cur.g);
+    if (cur.g > g_[cur.cell]) continue;  // stale entry
+    if (cur.cell == goal)
+      return unwind(map, [&](size_t c) { return static_cast<size_t>(parent_[c]); }, start, goal, cur.g);
     ++expansions;
-    const Eigen::Vector3d p = map.center_W(cur.cell);
-    trav.for_each_neighbour(cur.cell, [&](size_t n) {
-      const Eigen::Vector3d q = map.center_W(n);
-      const double ng = cur.g + (q - p).norm();
-      auto it = g.find(n);
-      if (it != g.end() && it->second <= ng) return;
-      g[n] = ng;
-      parent[n] = cur.cell;
-      open.push({ng + (q - goal_W).norm(), ng, n});
+    trav_.for_each_neighbour(cur.cell, [&](size_t n, double step_m) {
+      const double ng = cur.g + trav_.step_cost(cur.cell, n, step_m);
+      if (seen(n) && g_[n] <= ng) return;
+      stamp_[n] = generation_;
+      g_[n] = ng;
+      parent_[n] = static_cast<uint32_t>(cur.cell);
+      open.push({ng + (map.center_W(n) - goal_W).norm(), ng, n});
     });
   }
   return std::nullopt;
 }
 
+std::optional<GridPath> astar(const TraversabilityMap& trav, size_t start, size_t goal, size_t max_expansions) {
+  PathSearch search(trav);
+  return search.astar(start, goal, max_expansions);
+}
+
 DistanceField::DistanceField(const TraversabilityMap& trav, size_t source, double max_distance_m)
-    : source_(source) {
+    : map_(trav.map()), source_(source) {
   if (!trav.is_traversable(source)) return;
-  const auto& map = trav.map();
+  dist_.reserve(4096);
+  parent_.reserve(4096);
   dist_[source] = 0.0;
   parent_[source] = source;
   Heap open;
@@ -70,13 +94,14 @@ DistanceField::DistanceField(const TraversabilityMap& trav, size_t source, doubl
     const Open cur = open.top();
     open.pop();
     if (cur.g > dist_[cur.cell]) continue;
-    const Eigen::Vector3d p = map.center_W(cur.cell);
-    trav.for_each_neighbour(cur.cell, [&](size_t n) {
-      const double ng = cur.g + (map.center_W(n) - p).norm();
+    trav.for_each_neighbour(cur.cell, [&](size_t n, double step_m) {
+      const double ng = cur.g + trav.step_cost(cur.cell, n, step_m);
       if (ng > max_distance_m) return;
-      auto it = dist_.find(n);
-      if (it != dist_.end() && it->second <= ng) return;
-      dist_[n] = ng;
+      auto [it, inserted] = dist_.try_emplace(n, ng);
+      if (!inserted) {
+        if (it->second <= ng) return;
+        it->second = ng;
+      }
       parent_[n] = cur.cell;
       open.push({ng, ng, n});
     });
@@ -92,7 +117,7 @@ std::optional<double> DistanceField::distance_m(size_t cell) const {
 std::optional<GridPath> DistanceField::path_to(size_t cell) const {
   const auto d = distance_m(cell);
   if (!d) return std::nullopt;
-  return unwind(parent_, source_, cell, *d);
+  return unwind(map_, [&](size_t c) { return parent_.at(c); }, source_, cell, *d);
 }
 
 }  // namespace oto::planner

@@ -6,14 +6,16 @@
 
 namespace oto::planner {
 
-bool straight_traversable(const TraversabilityMap& trav, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) {
+bool straight_traversable(const TraversabilityMap& trav, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                          double min_clearance_m) {
   const double res = trav.map().resolution_m();
   const double len = (b_W - a_W).norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * res))));
   for (int i = 0; i <= steps; ++i) {
     const Eigen::Vector3d p = a_W + (b_W - a_W) * (static_cast<double>(i) / steps);
     // Floor within a cell above or below the interpolated height.
-    if (!trav.floor_near(p + Eigen::Vector3d(0, 0, res), 2.0 * res, 0.0)) return false;
+    const auto cell = trav.floor_near(p + Eigen::Vector3d(0, 0, res), 2.0 * res, 0.0);
+    if (!cell || trav.clearance_m(*cell) < min_clearance_m) return false;
   }
   return true;
 }

@@ -1,5 +1,6 @@
 #include "oto/planner/traversability.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,6 +10,10 @@ void TraversabilityMap::Config::validate() const {
   if (!(body_height_m > 0.0 && body_height_m < 10.0)) throw std::invalid_argument("body_height_m: must be in (0, 10)");
   if (!(footprint_radius_m > 0.0)) throw std::invalid_argument("footprint_radius_m: must be > 0");
   if (!(safety_margin_m >= 0.0)) throw std::invalid_argument("safety_margin_m: must be >= 0");
+  if (!(comfort_margin_m >= safety_margin_m && footprint_radius_m + comfort_margin_m <= 2.5))
+    throw std::invalid_argument("comfort_margin_m: must be >= safety_margin_m, footprint + margin <= 2.5 m");
+  if (!(proximity_cost >= 0.0 && proximity_cost <= 100.0))
+    throw std::invalid_argument("proximity_cost: must be in [0, 100]");
   if (max_step_cells < 0 || max_step_cells > 3) throw std::invalid_argument("max_step_cells: must be in [0, 3]");
   if (!(floor_fill_m >= 0.0 && floor_fill_m <= 10.0)) throw std::invalid_argument("floor_fill_m: must be in [0, 10]");
 }
@@ -21,13 +26,20 @@ TraversabilityMap::TraversabilityMap(const OccupancyMap& map, const Config& conf
   // Cells that can hold a surface point within the clearance radius of the
   // column centre (the exact distance is checked against the surface point).
   clearance_m_ = config_.footprint_radius_m + config_.safety_margin_m;
-  const double r = clearance_m_ / res + 0.5 * std::sqrt(2.0);
+  comfort_m_ = config_.footprint_radius_m + config_.comfort_margin_m;
+  const double r = comfort_m_ / res + 0.5 * std::sqrt(2.0);
   const int n = static_cast<int>(std::ceil(r));
   for (int dy = -n; dy <= n; ++dy)
     for (int dx = -n; dx <= n; ++dx)
-      if (dx * dx + dy * dy <= r * r) disk_.push_back({dx, dy});
+      if (dx * dx + dy * dy <= r * r)
+        disk_.push_back({dx, dy, static_cast<int>(std::lround(1e3 * res * std::hypot(dx, dy)))});
+  std::stable_sort(disk_.begin(), disk_.end(), [](const auto& a, const auto& b) { return a[2] < b[2]; });
   cache_.assign(map.grid().size(), 0);
   fill_cells_ = static_cast<int>(std::ceil(config_.floor_fill_m / res));
+  for (int dz = -3; dz <= 3; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        step_m_[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 3)] = res * std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
 void TraversabilityMap::invalidate() { std::fill(cache_.begin(), cache_.end(), 0); }
@@ -64,26 +76,49 @@ bool TraversabilityMap::is_floor(size_t cell) const {
   return (floor_along(1, 0) && floor_along(-1, 0)) || (floor_along(0, 1) && floor_along(0, -1));
 }
 
-bool TraversabilityMap::is_traversable(size_t cell) const {
+uint8_t TraversabilityMap::cached(size_t cell) const {
   uint8_t& c = cache_[cell];
-  if (c == 0) c = compute_traversable(cell) ? 2 : 1;
-  return c == 2;
+  if (c == 0) {
+    const double clearance = compute_clearance(cell);
+    c = clearance > 0.0 ? static_cast<uint8_t>(2 + std::lround(100.0 * clearance)) : 1;
+  }
+  return c;
 }
 
-bool TraversabilityMap::compute_traversable(size_t cell) const {
-  if (!is_floor(cell)) return false;
+bool TraversabilityMap::is_traversable(size_t cell) const { return cached(cell) >= 2; }
+
+double TraversabilityMap::clearance_m(size_t cell) const {
+  const uint8_t c = cached(cell);
+  return c >= 2 ? 0.01 * (c - 2) : 0.0;
+}
+
+double TraversabilityMap::proximity_penalty(size_t cell) const {
+  const double span = comfort_m_ - clearance_m_;
+  if (span <= 0.0) return 0.0;
+  return config_.proximity_cost * std::clamp((comfort_m_ - clearance_m(cell)) / span, 0.0, 1.0);
+}
+
+double TraversabilityMap::compute_clearance(size_t cell) const {
+  if (!is_floor(cell)) return 0.0;
   const auto l = map_.grid().local(cell);
   // Occupied cells up to one step above the floor are ground (a ramp rising
   // into the next layer, a kerb); above that they are obstacles.
   const Eigen::Vector2d centre = map_.center_W(cell).head<2>();
   const auto& g = map_.grid();
-  for (int dz = 1 + config_.max_step_cells; dz <= body_cells_; ++dz)
-    for (const auto& d : disk_) {
+  double nearest = comfort_m_;
+  const double half_diag = 0.5 * std::sqrt(2.0) * map_.resolution_m();
+  // disk_ is sorted by distance: stop once no column can hold a closer point.
+  for (const auto& d : disk_) {
+    if (d[2] * 1e-3 - half_diag >= nearest) break;
+    for (int dz = 1 + config_.max_step_cells; dz <= body_cells_; ++dz) {
       const int64_t x = l.x() + d[0], y = l.y() + d[1], z = l.z() + dz;
       if (map_.state_local(x, y, z) != CellState::kOccupied) continue;
-      if ((map_.surface_W(g.index_of_local(x, y, z)).head<2>() - centre).norm() < clearance_m_) return false;
+      const double dist = (map_.surface_W(g.index_of_local(x, y, z)).head<2>() - centre).norm();
+      if (dist < clearance_m_) return 0.0;
+      nearest = std::min(nearest, dist);
     }
-  return true;
+  }
+  return std::max(nearest, 0.01);  // traversable cells never read as 0
 }
 
 std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, double max_drop_m,

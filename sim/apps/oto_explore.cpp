@@ -2,8 +2,9 @@
 //
 //   oto_explore --world worlds/maze.yaml --method route --seed 1 --out results/run
 //
-// Until the planners land, the only method is `route`: a scripted drive along
-// the world's route CSV (or --route FILE).
+// Methods: `route`, a scripted drive along the world's route CSV (or --route
+// FILE); `tare`, the hierarchical exploration planner. Planner parameters come
+// from the scene defaults and the `planner:` sections of --config files.
 
 #include <cstdio>
 #include <iostream>
@@ -11,8 +12,10 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 
 #include "app_common.hpp"
+#include "planner_config.hpp"
 #include "planner_driver.hpp"
 #include "oto/sim/errors.hpp"
 #include "oto/sim/render.hpp"
@@ -82,37 +85,6 @@ void render(const sim::Scenario& scenario, const sim::RunResult& result, const s
   if (scene.multi_level) sim::render_oblique(scene, config, out.staging() / "trajectory_oblique.png");
 }
 
-// Planner parameters for a world (TARE's published settings where they exist).
-planner::ExplorationConfig planner_config(const sim::Scenario& scenario, uint64_t seed) {
-  planner::ExplorationConfig c;
-  const auto& spec = scenario.spec();
-  const auto& body = scenario.config().vehicle.body;
-  const auto& lidar = scenario.config().lidar;
-  c.map.bounds_W = spec.bounds_W;
-  c.map.max_range_m = lidar.max_range_m;
-  c.traversability.footprint_radius_m = body.footprint_radius_m;
-  c.traversability.body_height_m = body.height_m;
-  c.viewpoints.sensor_height_m = lidar.sensor_height_m;
-  c.viewpoints.vertical_fov_half_deg = std::min(std::abs(lidar.vertical_min_deg), std::abs(lidar.vertical_max_deg));
-  if (spec.multi_level) {  // TARE garage: 40 x 40 viewpoints at 1.2 m, coverage 12 m
-    c.viewpoints.horizon_size_m = 48.0;
-    c.viewpoints.lattice_resolution_m = 1.2;
-    c.coverage.coverage_range_m = 12.0;
-    c.subspaces.cell_size_m = 48.0 / 5.0;
-    c.subspaces.cell_height_m = 3.5;
-  } else {  // TARE indoor: 50 x 50 viewpoints at 0.6 m, coverage 7.5 m
-    c.viewpoints.horizon_size_m = 30.0;
-    c.viewpoints.lattice_resolution_m = 0.6;
-    c.coverage.coverage_range_m = 7.5;
-    c.subspaces.cell_size_m = 30.0 / 5.0;
-    c.subspaces.cell_height_m = spec.bounds_W.sizes().z() + 1.0;
-  }
-  c.frontier_window_m = 2.0 * c.viewpoints.horizon_size_m;
-  c.seed = seed;
-  c.atsp.seed = seed;
-  return c;
-}
-
 std::string cycles_csv(const std::vector<apps::CycleRecord>& cycles) {
   std::string text = "t_s,mode,frontiers_ms,viewpoints_ms,selection_ms,global_ms,paths_ms,total_ms,"
                      "frontier_cells,candidates,selected,exploring_subspaces,target_blocks,target_weight,tour_gain\n";
@@ -147,13 +119,16 @@ int run(const Args& args) {
     route = sim::load_route_csv(route_file);
   }
 
+  std::optional<planner::ExplorationConfig> planner_config;
+  if (args.method != "route") planner_config = apps::load_planner_config(scenario, args.configs, args.seed);
+
   const sim::GroundTruth& gt = scenario.ground_truth(args.cache_dir);
   std::unique_ptr<sim::Driver> driver;
   apps::PlannerDriver* planner_driver = nullptr;
   if (args.method == "route") {
     driver = std::make_unique<sim::RouteDriver>(route);
   } else {
-    auto p = std::make_unique<apps::PlannerDriver>(planner_config(scenario, args.seed), scenario.start());
+    auto p = std::make_unique<apps::PlannerDriver>(*planner_config, scenario.start());
     planner_driver = p.get();
     driver = std::move(p);
   }

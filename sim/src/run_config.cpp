@@ -1,6 +1,6 @@
 #include "oto/sim/run_config.hpp"
 
-#include "yaml_util.hpp"
+#include "oto/sim/yaml_util.hpp"
 
 namespace oto::sim {
 
@@ -87,7 +87,7 @@ RunConfig load_run_config(const std::vector<std::filesystem::path>& files) {
   RunConfig c;
   for (const auto& file : files) {
     const yaml::Section root(yaml::load_file(file), file.string(), "");
-    root.allow_only({"lidar", "vehicle", "sim", "ground_truth"});
+    root.allow_only({"lidar", "vehicle", "sim", "ground_truth", "planner"});  // planner: read by the apps
     if (root.has("lidar")) read_lidar(root.section("lidar"), c.lidar);
     if (root.has("vehicle")) read_vehicle(root.section("vehicle"), c.vehicle);
     if (root.has("sim")) read_sim(root.section("sim"), c.sim);

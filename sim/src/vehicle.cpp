@@ -27,6 +27,16 @@ double project(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::
   return std::clamp((p - a).dot(ab) / len_sq, 0.0, 1.0);
 }
 
+// Turn angle of the path at vertex k (0 at the ends).
+double turn_at(const std::vector<Eigen::Vector3d>& w, size_t k) {
+  if (k == 0 || k + 1 >= w.size()) return 0.0;
+  const Eigen::Vector2d d_in = xy(w[k]) - xy(w[k - 1]), d_out = xy(w[k + 1]) - xy(w[k]);
+  return std::acos(std::clamp(d_in.normalized().dot(d_out.normalized()), -1.0, 1.0));
+}
+
+// How close the vehicle comes to a sharp corner before it turns.
+constexpr double kCornerReach_m = 0.1;
+
 }  // namespace
 
 void VehicleConfig::validate() const {
@@ -62,51 +72,72 @@ Vehicle::Vehicle(const VehicleConfig& config, const Terrain& terrain, const Pose
   state_.pose = start;
 }
 
-void Vehicle::set_path(const Path& path) {
-  path_ = Path{};
-  segment_ = 0;
-  if (path.waypoints_W.empty()) return;
+Vehicle::Track Vehicle::make_track(const Path& path) const {
+  Track t;
+  if (path.waypoints_W.empty()) return t;
   // Start from where the vehicle is, so the first segment is well defined.
-  path_.waypoints_W.push_back(state_.pose.position_W);
-  for (const auto& w : path.waypoints_W)
-    if ((xy(w) - xy(path_.waypoints_W.back())).norm() > 1e-6) path_.waypoints_W.push_back(w);
-  if (path_.waypoints_W.size() < 2) {
-    path_ = Path{};
-    return;
-  }
-  cumulative_m_.assign(1, 0.0);
-  for (size_t i = 1; i < path_.waypoints_W.size(); ++i)
-    cumulative_m_.push_back(cumulative_m_.back() +
-                            (xy(path_.waypoints_W[i]) - xy(path_.waypoints_W[i - 1])).norm());
+  auto& w = t.path.waypoints_W;
+  w.push_back(state_.pose.position_W);
+  for (const auto& p : path.waypoints_W)
+    if ((xy(p) - xy(w.back())).norm() > 1e-6) w.push_back(p);
+  if (w.size() < 2) return Track{};
+  t.cumulative_m.assign(1, 0.0);
+  for (size_t i = 1; i < w.size(); ++i) t.cumulative_m.push_back(t.cumulative_m.back() + (xy(w[i]) - xy(w[i - 1])).norm());
+  return t;
 }
 
-void Vehicle::advance_projection() {
-  const auto& w = path_.waypoints_W;
+void Vehicle::set_path(const Path& path) {
+  Track next = make_track(path);
+  pending_.reset();
+  if (!next.empty() && !track_.empty() && state_.speed_mps > config_.corner_speed_mps) {
+    // A new path that turns away from the heading is not taken at speed: the
+    // vehicle brakes along the path it is on (which was clear) and switches
+    // once it is slow enough to turn where it stands.
+    const Guidance g = guidance(next);
+    if (std::abs(heading_error(g.carrot)) > config_.turn_in_place_heading_error_rad) {
+      pending_ = std::move(next);
+      return;
+    }
+  }
+  track_ = std::move(next);
+}
+
+double Vehicle::heading_error(const Eigen::Vector2d& carrot) const {
+  const Eigen::Vector2d d = carrot - xy(state_.pose.position_W);
+  return wrap_angle(std::atan2(d.y(), d.x()) - state_.pose.yaw_rad);
+}
+
+void Vehicle::advance_projection(Track& t) const {
+  const auto& w = t.path.waypoints_W;
   const Eigen::Vector2d p = xy(state_.pose.position_W);
   auto dist = [&](size_t s) {
-    const double t = project(p, xy(w[s]), xy(w[s + 1]));
-    return (xy(w[s]) + t * (xy(w[s + 1]) - xy(w[s])) - p).norm();
+    const double u = project(p, xy(w[s]), xy(w[s + 1]));
+    return (xy(w[s]) + u * (xy(w[s + 1]) - xy(w[s])) - p).norm();
   };
-  while (segment_ + 2 < w.size()) {
-    const double t = project(p, xy(w[segment_]), xy(w[segment_ + 1]));
+  while (t.segment + 2 < w.size()) {
+    const double u = project(p, xy(w[t.segment]), xy(w[t.segment + 1]));
     // Move on when past the segment's end, close to its end vertex (a path
     // that reverses onto itself would otherwise keep the carrot flipping
     // around that vertex), or when the next segment is strictly closer (never
     // jump over a stretch that doubles back).
-    const bool near_end = (xy(w[segment_ + 1]) - p).norm() < 0.5 * config_.lookahead_m;
-    if (t >= 1.0 || near_end || dist(segment_ + 1) < dist(segment_) - 1e-9) {
-      ++segment_;
+    const double reach = turn_at(w, t.segment + 1) > config_.turn_in_place_heading_error_rad
+                             ? kCornerReach_m
+                             : 0.5 * config_.lookahead_m;
+    const bool near_end = (xy(w[t.segment + 1]) - p).norm() < reach;
+    if (u >= 1.0 || near_end || dist(t.segment + 1) < dist(t.segment) - 1e-9) {
+      ++t.segment;
     } else {
       break;
     }
   }
 }
 
-Vehicle::Guidance Vehicle::guidance() {
-  advance_projection();
-  const auto& w = path_.waypoints_W;
+Vehicle::Guidance Vehicle::guidance(Track& t) const {
+  advance_projection(t);
+  const auto& w = t.path.waypoints_W;
+  const size_t s = t.segment;
   const Eigen::Vector2d p = xy(state_.pose.position_W);
-  const Eigen::Vector2d a = xy(w[segment_]), b = xy(w[segment_ + 1]);
+  const Eigen::Vector2d a = xy(w[s]), b = xy(w[s + 1]);
   const Eigen::Vector2d proj = a + project(p, a, b) * (b - a);
 
   Guidance g;
@@ -114,19 +145,25 @@ Vehicle::Guidance Vehicle::guidance() {
   const double v_max = config_.max_speed_mps, acc = config_.max_accel_mps2;
   const double preview_m = v_max * v_max / (2.0 * acc) + 2.0 * config_.lookahead_m;
   bool carrot_set = false;
-  double along = (b - proj).norm();  // path distance from the projection to vertex segment_+1
-  for (size_t k = segment_ + 1; k < w.size(); ++k) {
-    const double prev_along = k == segment_ + 1 ? 0.0 : along - (xy(w[k]) - xy(w[k - 1])).norm();
+  double along = (b - proj).norm();  // path distance from the projection to vertex s+1
+  for (size_t k = s + 1; k < w.size(); ++k) {
+    const double prev_along = k == s + 1 ? 0.0 : along - (xy(w[k]) - xy(w[k - 1])).norm();
     if (!carrot_set && along >= config_.lookahead_m) {
-      const Eigen::Vector2d from = k == segment_ + 1 ? proj : xy(w[k - 1]);
+      const Eigen::Vector2d from = k == s + 1 ? proj : xy(w[k - 1]);
       const Eigen::Vector2d dir = (xy(w[k]) - from).normalized();
       g.carrot = from + dir * (config_.lookahead_m - prev_along);
       carrot_set = true;
     }
+    const double turn = turn_at(w, k);
+    if (!carrot_set && turn > config_.turn_in_place_heading_error_rad) {
+      // The carrot does not round a sharp corner: the vehicle drives to the
+      // vertex (slowed to corner speed) and turns there. Rounding it would
+      // cut the corner by up to a lookahead, into a door jamb.
+      g.carrot = xy(w[k]);
+      carrot_set = true;
+    }
     if (k + 1 < w.size() && along < preview_m) {
       // Slow down before sharp corners so the turn fits the yaw-rate limit.
-      const Eigen::Vector2d d_in = xy(w[k]) - xy(w[k - 1]), d_out = xy(w[k + 1]) - xy(w[k]);
-      const double turn = std::acos(std::clamp(d_in.normalized().dot(d_out.normalized()), -1.0, 1.0));
       const double full = config_.full_speed_heading_error_rad;
       const double stop = config_.turn_in_place_heading_error_rad;
       const double frac = std::clamp((stop - turn) / (stop - full), 0.0, 1.0);
@@ -137,28 +174,32 @@ Vehicle::Guidance Vehicle::guidance() {
     if (carrot_set && along >= preview_m) break;
     if (k + 1 < w.size()) along += (xy(w[k + 1]) - xy(w[k])).norm();
   }
-  g.remaining_m = (b - proj).norm() + cumulative_m_.back() - cumulative_m_[segment_ + 1];
+  g.remaining_m = (b - proj).norm() + t.cumulative_m.back() - t.cumulative_m[s + 1];
   if (!carrot_set) g.carrot = xy(w.back());
   g.speed_limit_mps = std::min(g.speed_limit_mps, std::sqrt(2.0 * acc * std::max(0.0, g.remaining_m)));
   return g;
 }
 
 StepOutcome Vehicle::step(double dt_s) {
-  if (!has_path()) {
+  if (pending_ && (track_.empty() || state_.speed_mps <= config_.corner_speed_mps)) {
+    track_ = std::move(*pending_);
+    pending_.reset();
+  }
+  if (track_.empty()) {
     // Without a path the vehicle brakes to a stop, still rolling straight.
     state_.yaw_rate_rps = 0.0;
     state_.speed_mps = std::max(0.0, state_.speed_mps - config_.max_accel_mps2 * dt_s);
     if (state_.speed_mps <= 0.0) return StepOutcome::kIdle;
     return move(state_.speed_mps * dt_s);
   }
-  const Guidance g = guidance();
+  Guidance g = guidance(track_);
   if (g.remaining_m <= config_.goal_tolerance_m) {
-    path_ = Path{};
-    return StepOutcome::kArrived;
+    track_ = Track{};
+    if (!pending_) return StepOutcome::kArrived;
+    return step(dt_s);  // the waiting path takes over at once
   }
-  const Eigen::Vector2d p = xy(state_.pose.position_W);
-  const Eigen::Vector2d to_carrot = g.carrot - p;
-  const double err = wrap_angle(std::atan2(to_carrot.y(), to_carrot.x()) - state_.pose.yaw_rad);
+  if (pending_) g.speed_limit_mps = std::min(g.speed_limit_mps, config_.corner_speed_mps);
+  const double err = heading_error(g.carrot);
   const double w_max = config_.max_yaw_rate_dps * std::numbers::pi / 180.0;
   state_.yaw_rate_rps = std::clamp(config_.yaw_gain_per_s * err, -w_max, w_max);
 

@@ -2,7 +2,7 @@
 
 #include <numbers>
 
-#include "yaml_util.hpp"
+#include "oto/sim/yaml_util.hpp"
 
 namespace oto::sim {
 

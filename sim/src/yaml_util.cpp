@@ -1,4 +1,4 @@
-#include "yaml_util.hpp"
+#include "oto/sim/yaml_util.hpp"
 
 #include <algorithm>
 

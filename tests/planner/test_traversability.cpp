@@ -70,7 +70,7 @@ TEST(Traversability, RampJoinsTheDecks) {
   // Dijkstra agrees with A*.
   const DistanceField field(trav, *start, 200.0);
   ASSERT_TRUE(field.distance_m(*goal));
-  EXPECT_NEAR(*field.distance_m(*goal), path->length_m, 1e-9);
+  EXPECT_NEAR(*field.distance_m(*goal), path->cost_m, 1e-9);
 }
 
 TEST(Traversability, WallAcrossTheRampCutsTheDecksApart) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "oto/sim/scenario.hpp"
+#include "planner_config.hpp"
 #include "planner_driver.hpp"
 
 namespace oto {
@@ -12,8 +13,8 @@ namespace {
 TEST(TareMini, ExploresToCompletionWithoutCollisions) {
   sim::Scenario scenario(std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml", sim::RunConfig{});
   scenario.ground_truth({});
-  planner::ExplorationConfig config;
-  config.map.bounds_W = scenario.spec().bounds_W;
+  // The parameters oto_explore would use on this world.
+  const planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
   apps::PlannerDriver driver(config, scenario.start());
   const sim::RunResult r = sim::run_simulation(scenario.sim_world(), scenario.config().vehicle,
                                                scenario.config().sim, driver, 1);

@@ -71,16 +71,18 @@ class ExplorationPlanner {
   PlanResult plan(const Pose2_5& robot, double t_s);
 
   const OccupancyMap& map() const { return map_; }
+  const TraversabilityMap& traversability() const { return trav_; }
   const std::vector<size_t>& frontier_cells() const { return frontiers_; }
 
  private:
   void update_frontiers(const Eigen::Vector3d& robot_W);
-  std::optional<Path> path_through(const std::vector<size_t>& floor_cells) const;
+  std::optional<Path> path_through(const std::vector<size_t>& floor_cells);
   Path smooth(const std::vector<size_t>& cells) const;
 
   ExplorationConfig config_;
   OccupancyMap map_;
   TraversabilityMap trav_;
+  PathSearch search_;
   SurfaceCoverage coverage_;
   Subspaces subspaces_;
   Roadmap roadmap_;

@@ -2,8 +2,9 @@
 // Shortest paths over traversable floor cells: A* between two cells, and a
 // bounded Dijkstra from one cell (distances to many targets at once, which is
 // what the viewpoint distance matrices need). Step costs are 3D distances
-// between cell centres.
+// between cell centres, raised near obstacles (TraversabilityMap::step_cost).
 
+#include <cstdint>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -14,17 +15,36 @@ namespace oto::planner {
 
 struct GridPath {
   std::vector<size_t> cells;  // from start to goal, inclusive
-  double length_m = 0.0;
+  double length_m = 0.0;  // geometric length through the cell centres
+  double cost_m = 0.0;    // what the search minimised (length with proximity cost)
 };
 
-// nullopt if the goal is unreachable within max_expansions.
+// A* with per-cell scratch arrays over the whole grid, reused from search to
+// search (a generation stamp marks what the current search wrote), so that
+// the many short searches of a planning cycle do no hashing or allocation.
+class PathSearch {
+ public:
+  explicit PathSearch(const TraversabilityMap& trav) : trav_(trav) {}
+  // nullopt if the goal is unreachable within max_expansions.
+  std::optional<GridPath> astar(size_t start, size_t goal, size_t max_expansions = 2'000'000);
+
+ private:
+  const TraversabilityMap& trav_;
+  std::vector<double> g_;
+  std::vector<uint32_t> parent_;
+  std::vector<uint32_t> stamp_;
+  uint32_t generation_ = 0;
+};
+
+// One-off search (allocates its scratch arrays).
 std::optional<GridPath> astar(const TraversabilityMap& trav, size_t start, size_t goal,
                               size_t max_expansions = 2'000'000);
 
 class DistanceField {
  public:
-  // Expands from `source` up to max_distance_m.
+  // Expands from `source` up to max_distance_m (of path cost).
   DistanceField(const TraversabilityMap& trav, size_t source, double max_distance_m);
+  // Path cost (TraversabilityMap::step_cost summed) from the source.
   std::optional<double> distance_m(size_t cell) const;
   // Path from the source to a reached cell.
   std::optional<GridPath> path_to(size_t cell) const;
@@ -32,6 +52,7 @@ class DistanceField {
   size_t source() const { return source_; }
 
  private:
+  const OccupancyMap& map_;
   size_t source_;
   std::unordered_map<size_t, double> dist_;
   std::unordered_map<size_t, size_t> parent_;

@@ -39,7 +39,9 @@ class Roadmap {
 };
 
 // True if the straight segment between two floor positions runs over
-// traversable cells only (sampled every half cell).
-bool straight_traversable(const TraversabilityMap& trav, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W);
+// traversable cells only (sampled every half cell), each with at least
+// min_clearance_m to obstacles (0: any traversable cell).
+bool straight_traversable(const TraversabilityMap& trav, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                          double min_clearance_m = 0.0);
 
 }  // namespace oto::planner

@@ -1,8 +1,11 @@
 #pragma once
 // Where a ground vehicle can drive, judged from the robot's own map: a floor
 // cell is an occupied cell with known free space above it; it is traversable
-// when no occupied cell lies within the footprint (plus margin) at body
-// height. Floor cells in the same column at different heights are separate
+// when no occupied cell lies within the footprint (plus a hard margin) at
+// body height. Between the hard margin and a wider comfort margin a cell is
+// traversable but dearer to cross, so paths keep to the middle of corridors
+// and round corners widely, yet still pass doors only a little wider than
+// the vehicle. Floor cells in the same column at different heights are separate
 // nodes, so decks and ramps of a multi-level world need nothing special.
 // Neighbours: the 8 horizontal directions, floor height changing by at most
 // max_step_cells (one cell at 0.3 m covers ramps up to ~45° locally; real
@@ -10,6 +13,7 @@
 // clearance test).
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -22,7 +26,9 @@ class TraversabilityMap {
   struct Config {
     double body_height_m = 1.0;       // no occupied cells up to here above the floor
     double footprint_radius_m = 0.3;
-    double safety_margin_m = 0.25;    // clearance beyond the footprint (the follower cuts corners)
+    double safety_margin_m = 0.1;     // hard clearance beyond the footprint
+    double comfort_margin_m = 0.45;   // beyond the footprint: closer than this costs extra
+    double proximity_cost = 2.0;      // extra step cost (x distance) at the hard margin, 0 at comfort
     int max_step_cells = 1;
     double floor_fill_m = 3.0;        // unseen floor is filled between known floor this close
     void validate() const;
@@ -36,6 +42,19 @@ class TraversabilityMap {
   const OccupancyMap& map() const { return map_; }
   bool is_floor(size_t cell) const;
   bool is_traversable(size_t cell) const;
+  // Distance from the column centre to the nearest obstacle at body height,
+  // capped at the comfort clearance; 0 for cells that are not traversable.
+  double clearance_m(size_t cell) const;
+  double comfort_clearance_m() const { return comfort_m_; }
+  double hard_clearance_m() const { return clearance_m_; }
+  // Extra cost per metre of crossing a cell: 0 at comfort clearance or
+  // more, proximity_cost at the hard clearance.
+  double proximity_penalty(size_t cell) const;
+  // Cost of a step of length_m between neighbouring traversable cells a and
+  // b (the mean penalty of its ends: the cost does not depend on direction).
+  double step_cost(size_t a, size_t b, double length_m) const {
+    return length_m * (1.0 + 0.5 * (proximity_penalty(a) + proximity_penalty(b)));
+  }
   // Where the vehicle base stands on a floor cell (the floor is mid-cell).
   Eigen::Vector3d base_W(size_t cell) const { return map_.center_W(cell); }
 
@@ -43,21 +62,25 @@ class TraversabilityMap {
   // else within radius_m horizontally (nearest first), else nullopt.
   std::optional<size_t> floor_near(const Eigen::Vector3d& p_W, double max_drop_m, double radius_m) const;
 
-  // Traversable neighbours of a traversable floor cell.
+  // Traversable neighbours of a traversable floor cell: f(neighbour, step length in m).
   template <class F>
   void for_each_neighbour(size_t cell, F&& f) const;
 
  private:
-  bool compute_traversable(size_t cell) const;
+  double compute_clearance(size_t cell) const;  // 0 if not traversable
+  uint8_t cached(size_t cell) const;
   bool is_known_floor(int64_t x, int64_t y, int64_t z) const;
 
   const OccupancyMap& map_;
   Config config_;
   int body_cells_;
   int fill_cells_;
-  double clearance_m_;
-  std::vector<std::array<int, 2>> disk_;  // footprint offsets
-  mutable std::vector<uint8_t> cache_;    // 0 unknown, 1 no, 2 yes
+  double clearance_m_;  // hard: footprint + safety margin
+  double comfort_m_;    // footprint + comfort margin
+  std::vector<std::array<int, 3>> disk_;  // {dx, dy, centre distance in mm}, nearest first, within comfort_m_
+  // 0 unknown, 1 not traversable, 2 + clearance in cm (capped at comfort_m_).
+  mutable std::vector<uint8_t> cache_;
+  std::array<double, 63> step_m_;         // step lengths by (dx, dy, dz) offset, |dz| <= 3
 };
 
 template <class F>
@@ -73,7 +96,7 @@ void TraversabilityMap::for_each_neighbour(size_t cell, F&& f) const {
         if (!g.contains_local(l.x() + dx, l.y() + dy, l.z() + dz)) continue;
         const size_t n = g.index_of_local(l.x() + dx, l.y() + dy, l.z() + dz);
         if (is_traversable(n)) {
-          f(n);
+          f(n, step_m_[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 3)]);
           break;
         }
       }

@@ -2,6 +2,9 @@
 // Kinematic ground vehicle (unicycle) that follows a path of waypoints,
 // stands on the true walkable surface and refuses steps that would collide.
 
+#include <optional>
+#include <vector>
+
 #include "oto/sim/terrain.hpp"
 #include "oto/types/pose.hpp"
 
@@ -41,8 +44,10 @@ class Vehicle {
   const VehicleConfig& config() const { return config_; }
   const VehicleState& state() const { return state_; }
 
-  void set_path(const Path& path);  // replaces the current path (empty = stop)
-  bool has_path() const { return !path_.waypoints_W.empty(); }
+  // Replaces the current path (empty = stop). A path that turns away from the
+  // heading waits while the vehicle brakes along the current one.
+  void set_path(const Path& path);
+  bool has_path() const { return !track_.empty() || pending_.has_value(); }
   StepOutcome step(double dt_s);
 
   // Refused steps (would collide / no ground / step too large / too steep),
@@ -58,16 +63,23 @@ class Vehicle {
     double remaining_m = 0.0;
     double speed_limit_mps = 0.0;
   };
-  Guidance guidance();
-  void advance_projection();
+  struct Track {
+    Path path;                         // starts where the vehicle was when it was set
+    std::vector<double> cumulative_m;  // planar arc length at each waypoint
+    size_t segment = 0;                // index of the path segment the vehicle is on
+    bool empty() const { return path.waypoints_W.empty(); }
+  };
+  Track make_track(const Path& path) const;
+  Guidance guidance(Track& t) const;
+  void advance_projection(Track& t) const;
+  double heading_error(const Eigen::Vector2d& carrot) const;
   StepOutcome move(double ds);  // forward along the heading, refused if it cannot stand there
 
   VehicleConfig config_;
   const Terrain& terrain_;
   VehicleState state_;
-  Path path_;
-  std::vector<double> cumulative_m_;  // planar arc length at each waypoint
-  size_t segment_ = 0;  // index of the path segment the vehicle is on
+  Track track_;
+  std::optional<Track> pending_;  // next path, taken once slow enough
   int refused_steps_ = 0;
   int collision_events_ = 0;
   bool last_step_refused_ = false;

@@ -1,6 +1,7 @@
 #pragma once
 // Checked access to YAML nodes: every error names the file and the dotted key
-// path (yaml-cpp's own "bad conversion" names neither). Internal to sim/src.
+// path (yaml-cpp's own "bad conversion" names neither). Used by the sim
+// loaders and by the apps for the planner section.
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,0 +1,146 @@
+#include "planner_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "oto/sim/yaml_util.hpp"
+
+namespace oto::apps {
+
+namespace {
+
+using sim::yaml::Section;
+
+// The planner's validate() throws std::invalid_argument("field: reason");
+// report it against the section that holds the field.
+template <class Config>
+void validate_in(const Section& s, const Config& c) {
+  try {
+    c.validate();
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    const auto colon = what.find(": ");
+    if (colon == std::string::npos) s.fail("", what);
+    s.fail(what.substr(0, colon), what.substr(colon + 2));
+  }
+}
+
+void read_map(const Section& s, planner::OccupancyMap::Config& c) {
+  s.allow_only({"resolution_m", "prob_hit", "prob_miss"});
+  s.maybe("resolution_m", c.resolution_m);
+  s.maybe("prob_hit", c.prob_hit);
+  s.maybe("prob_miss", c.prob_miss);
+  validate_in(s, c);
+}
+
+void read_traversability(const Section& s, planner::TraversabilityMap::Config& c) {
+  s.allow_only({"safety_margin_m", "comfort_margin_m", "proximity_cost", "max_step_cells", "floor_fill_m"});
+  s.maybe("safety_margin_m", c.safety_margin_m);
+  s.maybe("comfort_margin_m", c.comfort_margin_m);
+  s.maybe("proximity_cost", c.proximity_cost);
+  s.maybe("max_step_cells", c.max_step_cells);
+  s.maybe("floor_fill_m", c.floor_fill_m);
+  validate_in(s, c);
+}
+
+void read_viewpoints(const Section& s, planner::ViewpointConfig& c) {
+  s.allow_only({"horizon_size_m", "lattice_resolution_m", "horizon_half_height_m", "min_range_m",
+                "target_block_cells"});
+  s.maybe("horizon_size_m", c.horizon_size_m);
+  s.maybe("lattice_resolution_m", c.lattice_resolution_m);
+  s.maybe("horizon_half_height_m", c.horizon_half_height_m);
+  s.maybe("min_range_m", c.min_range_m);
+  s.maybe("target_block_cells", c.target_block_cells);
+  validate_in(s, c);
+}
+
+void read_coverage(const Section& s, planner::SurfaceCoverage::Config& c) {
+  s.allow_only({"coverage_range_m"});
+  s.maybe("coverage_range_m", c.coverage_range_m);
+  validate_in(s, c);
+}
+
+void read_selection(const Section& s, planner::SelectionConfig& c) {
+  s.allow_only({"tries", "random_pool", "min_gain"});
+  s.maybe("tries", c.tries);
+  s.maybe("random_pool", c.random_pool);
+  s.maybe("min_gain", c.min_gain);
+  validate_in(s, c);
+}
+
+void read_subspaces(const Section& s, planner::Subspaces::Config& c) {
+  s.allow_only({"cell_size_m", "cell_height_m", "min_gain"});
+  s.maybe("cell_size_m", c.cell_size_m);
+  s.maybe("cell_height_m", c.cell_height_m);
+  s.maybe("min_gain", c.min_gain);
+  validate_in(s, c);
+}
+
+void read_section(const Section& s, planner::ExplorationConfig& c) {
+  s.allow_only({"map", "traversability", "viewpoints", "coverage", "selection", "subspaces", "frontier_window_m",
+                "frontier_cluster_min_cells", "local_tour_kicks"});
+  if (s.has("map")) read_map(s.section("map"), c.map);
+  if (s.has("traversability")) read_traversability(s.section("traversability"), c.traversability);
+  if (s.has("viewpoints")) read_viewpoints(s.section("viewpoints"), c.viewpoints);
+  if (s.has("coverage")) read_coverage(s.section("coverage"), c.coverage);
+  if (s.has("selection")) read_selection(s.section("selection"), c.selection);
+  if (s.has("subspaces")) read_subspaces(s.section("subspaces"), c.subspaces);
+  s.maybe("frontier_window_m", c.frontier_window_m);
+  s.maybe("frontier_cluster_min_cells", c.frontier_cluster_min_cells);
+  s.maybe("local_tour_kicks", c.local_tour_kicks);
+  validate_in(s, c);
+}
+
+}  // namespace
+
+planner::ExplorationConfig scene_defaults(bool multi_level) {
+  planner::ExplorationConfig c;
+  if (multi_level) {  // TARE garage: 40 x 40 viewpoints at 1.2 m, coverage 12 m
+    c.viewpoints.horizon_size_m = 48.0;
+    c.viewpoints.lattice_resolution_m = 1.2;
+    c.coverage.coverage_range_m = 12.0;
+    c.subspaces.cell_size_m = 48.0 / 5.0;
+    c.subspaces.cell_height_m = 3.5;  // one layer per deck
+  } else {  // TARE indoor: 50 x 50 viewpoints at 0.6 m, coverage 7.5 m
+    c.viewpoints.horizon_size_m = 30.0;
+    c.viewpoints.lattice_resolution_m = 0.6;
+    c.coverage.coverage_range_m = 7.5;
+    c.subspaces.cell_size_m = 30.0 / 5.0;
+    c.subspaces.cell_height_m = 20.0;  // one layer
+  }
+  c.frontier_window_m = 2.0 * c.viewpoints.horizon_size_m;
+  // Determinism: the ATSP local search stops on its kick count, never on the clock.
+  c.atsp.time_budget_ms = std::numeric_limits<double>::infinity();
+  return c;
+}
+
+void apply_planner_sections(const std::vector<std::filesystem::path>& files, planner::ExplorationConfig& c) {
+  for (const auto& file : files) {
+    const Section root(sim::yaml::load_file(file), file.string(), "");
+    if (root.has("planner")) read_section(root.section("planner"), c);
+  }
+}
+
+planner::ExplorationConfig load_planner_config(const sim::Scenario& scenario,
+                                               const std::vector<std::filesystem::path>& files, uint64_t seed) {
+  const auto& spec = scenario.spec();
+  planner::ExplorationConfig c = scene_defaults(spec.multi_level);
+  apply_planner_sections(files, c);
+  // What the run fixes, not the planner config: the world's extent, the
+  // sensor and the vehicle body.
+  const auto& body = scenario.config().vehicle.body;
+  const auto& lidar = scenario.config().lidar;
+  c.map.bounds_W = spec.bounds_W;
+  c.map.max_range_m = lidar.max_range_m;
+  c.traversability.footprint_radius_m = body.footprint_radius_m;
+  c.traversability.body_height_m = body.height_m;
+  c.viewpoints.sensor_height_m = lidar.sensor_height_m;
+  c.viewpoints.vertical_fov_half_deg = std::min(std::abs(lidar.vertical_min_deg), std::abs(lidar.vertical_max_deg));
+  c.seed = seed;
+  c.atsp.seed = seed;
+  c.validate();
+  return c;
+}
+
+}  // namespace oto::apps

@@ -1,0 +1,29 @@
+#pragma once
+// Planner parameters for a run: built-in defaults per kind of scene (TARE's
+// published settings: indoor for single-level worlds, garage for multi-level
+// ones), the world's own extent and the sensor and vehicle of the run, then
+// the `planner:` sections of the --config files, key by key.
+
+#include <filesystem>
+#include <vector>
+
+#include "oto/planner/exploration_planner.hpp"
+#include "oto/sim/scenario.hpp"
+
+namespace oto::apps {
+
+// The scene defaults alone (what configs/tare_indoor.yaml and
+// configs/tare_garage.yaml write out).
+planner::ExplorationConfig scene_defaults(bool multi_level);
+
+// Applies the `planner:` sections of the files in order. Throws
+// sim::InputError naming the file and the key on unknown keys, wrong types
+// and out-of-range values.
+void apply_planner_sections(const std::vector<std::filesystem::path>& files, planner::ExplorationConfig& config);
+
+// Scene defaults, then the files, then what the run fixes. Throws sim::InputError naming the file and the key (planner.…) on unknown
+// keys, wrong types and out-of-range values.
+planner::ExplorationConfig load_planner_config(const sim::Scenario& scenario,
+                                               const std::vector<std::filesystem::path>& files, uint64_t seed);
+
+}  // namespace oto::apps
