@@ -22,6 +22,7 @@ add_library(oto_planner
   src/roadmap.cpp
   src/subspaces.cpp
   src/exploration_planner.cpp
+  src/path_smoothing.cpp
 )
 target_include_directories(oto_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(oto_planner SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})

@@ -1,5 +1,7 @@
 #include "oto/planner/exploration_planner.hpp"
 
+#include "oto/planner/path_smoothing.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <limits>
@@ -95,7 +97,14 @@ Path ExplorationPlanner::smooth(const std::vector<size_t>& cells) const {
     path.waypoints_W.push_back(pts[j]);
     i = j;
   }
-  return path;
+  // Round the corners the string pulling left, keeping arcs where the body
+  // has room to spare: the follower then keeps its speed through turns.
+  const double arc_clearance = std::min(comfort, trav_.hard_clearance_m() + 0.15);
+  const double res = map_.resolution_m();
+  return round_corners(path, CornerRounding{}, [&](const Eigen::Vector3d& p) {
+    const auto cell = trav_.floor_near(p + Eigen::Vector3d(0, 0, res), 2.0 * res, 0.0);
+    return cell && trav_.clearance_m(*cell) >= arc_clearance;
+  });
 }
 
 std::optional<Path> ExplorationPlanner::path_through(const std::vector<size_t>& floor_cells) {
@@ -201,8 +210,9 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
       const Eigen::Vector3d pa = trav_.base_W(a), pb = trav_.base_W(b);
       double d = (pa - pb).norm();
       if (!straight_traversable(trav_, pa, pb)) {
-        // Bounded search: a detour this long is priced as twice the distance.
-        const auto path = search_.astar(a, b, 4'000);
+        // Bounded, weighted search (tour ordering needs good estimates, not
+        // optimal paths): a detour it cannot find is priced as twice the distance.
+        const auto path = search_.astar(a, b, 4'000, 1.5);
         d = path ? path->length_m : 2.0 * d;
       }
       it = pair_cache.emplace(key, d).first;

@@ -34,7 +34,8 @@ GridPath unwind(const OccupancyMap& map, Parent parent, size_t start, size_t goa
 
 }  // namespace
 
-std::optional<GridPath> PathSearch::astar(size_t start, size_t goal, size_t max_expansions) {
+std::optional<GridPath> PathSearch::astar(size_t start, size_t goal, size_t max_expansions,
+                                          double heuristic_weight) {
   if (!trav_.is_traversable(start) || !trav_.is_traversable(goal)) return std::nullopt;
   const auto& map = trav_.map();
   const size_t n_cells = map.grid().size();
@@ -55,7 +56,7 @@ std::optional<GridPath> PathSearch::astar(size_t start, size_t goal, size_t max_
   g_[start] = 0.0;
   parent_[start] = static_cast<uint32_t>(start);
   Heap open;
-  open.push({(map.center_W(start) - goal_W).norm(), 0.0, start});
+  open.push({heuristic_weight * (map.center_W(start) - goal_W).norm(), 0.0, start});
   size_t expansions = 0;
   while (!open.empty() && expansions < max_expansions) {
     const Open cur = open.top();
@@ -70,7 +71,7 @@ std::optional<GridPath> PathSearch::astar(size_t start, size_t goal, size_t max_
       stamp_[n] = generation_;
       g_[n] = ng;
       parent_[n] = static_cast<uint32_t>(cur.cell);
-      open.push({ng + (map.center_W(n) - goal_W).norm(), ng, n});
+      open.push({ng + heuristic_weight * (map.center_W(n) - goal_W).norm(), ng, n});
     });
   }
   return std::nullopt;

@@ -78,8 +78,15 @@ Vehicle::Track Vehicle::make_track(const Path& path) const {
   // Start from where the vehicle is, so the first segment is well defined.
   auto& w = t.path.waypoints_W;
   w.push_back(state_.pose.position_W);
-  for (const auto& p : path.waypoints_W)
-    if ((xy(p) - xy(w.back())).norm() > 1e-6) w.push_back(p);
+  // Waypoints within half a lookahead of the vehicle are where it already is
+  // (a planner starts its path at the centre of the robot's cell): joining
+  // them would mean a turn on the spot towards a point a few cm behind.
+  size_t first = 0;
+  while (first + 1 < path.waypoints_W.size() &&
+         (xy(path.waypoints_W[first]) - xy(w[0])).norm() < 0.5 * config_.lookahead_m)
+    ++first;
+  for (size_t i = first; i < path.waypoints_W.size(); ++i)
+    if ((xy(path.waypoints_W[i]) - xy(w.back())).norm() > 1e-6) w.push_back(path.waypoints_W[i]);
   if (w.size() < 2) return Track{};
   t.cumulative_m.assign(1, 0.0);
   for (size_t i = 1; i < w.size(); ++i) t.cumulative_m.push_back(t.cumulative_m.back() + (xy(w[i]) - xy(w[i - 1])).norm());
@@ -144,6 +151,7 @@ Vehicle::Guidance Vehicle::guidance(Track& t) const {
   g.speed_limit_mps = config_.max_speed_mps;
   const double v_max = config_.max_speed_mps, acc = config_.max_accel_mps2;
   const double preview_m = v_max * v_max / (2.0 * acc) + 2.0 * config_.lookahead_m;
+  const double w_max = config_.max_yaw_rate_dps * std::numbers::pi / 180.0;
   bool carrot_set = false;
   double along = (b - proj).norm();  // path distance from the projection to vertex s+1
   for (size_t k = s + 1; k < w.size(); ++k) {
@@ -167,7 +175,11 @@ Vehicle::Guidance Vehicle::guidance(Track& t) const {
       const double full = config_.full_speed_heading_error_rad;
       const double stop = config_.turn_in_place_heading_error_rad;
       const double frac = std::clamp((stop - turn) / (stop - full), 0.0, 1.0);
-      const double v_corner = config_.corner_speed_mps + frac * (v_max - config_.corner_speed_mps);
+      double v_corner = config_.corner_speed_mps + frac * (v_max - config_.corner_speed_mps);
+      // On a sampled arc each vertex turns a little over a short chord: the
+      // yaw-rate limit caps the speed at w_max * radius.
+      const double chord = std::min((xy(w[k]) - xy(w[k - 1])).norm(), (xy(w[k + 1]) - xy(w[k])).norm());
+      if (turn > 1e-6) v_corner = std::min(v_corner, std::max(config_.corner_speed_mps, w_max * chord / turn));
       const double d = std::max(0.0, along - config_.lookahead_m);
       g.speed_limit_mps = std::min(g.speed_limit_mps, std::sqrt(v_corner * v_corner + 2.0 * acc * d));
     }

@@ -25,8 +25,10 @@ struct GridPath {
 class PathSearch {
  public:
   explicit PathSearch(const TraversabilityMap& trav) : trav_(trav) {}
-  // nullopt if the goal is unreachable within max_expansions.
-  std::optional<GridPath> astar(size_t start, size_t goal, size_t max_expansions = 2'000'000);
+  // nullopt if the goal is unreachable within max_expansions. A heuristic
+  // weight w > 1 trades optimality (cost at most w x optimal) for speed.
+  std::optional<GridPath> astar(size_t start, size_t goal, size_t max_expansions = 2'000'000,
+                                double heuristic_weight = 1.0);
 
  private:
   const TraversabilityMap& trav_;
