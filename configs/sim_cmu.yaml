@@ -22,7 +22,7 @@ vehicle:
 sim:
   vehicle_rate_hz: 50.0
   planning_period_s: 1.0
-  time_cap_s: 3600.0
+  time_cap_s: 7200.0
   stuck_timeout_s: 60.0
 ground_truth:
   voxel_m: 0.5               # CMU explored-volume voxels

@@ -9,6 +9,7 @@ add_library(oto_sim
   src/ground_truth.cpp
   src/ground_truth_cache.cpp
   src/coverage.cpp
+  src/regions.cpp
   src/route_driver.cpp
   src/simulation.cpp
   src/run_config.cpp

@@ -158,7 +158,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   result.times.viewpoints_ms = ms_since(t0);
 
   t0 = Clock::now();
-  subspaces_.update_from_local(local, config_.viewpoints.lattice_resolution_m);
+  subspaces_.update_from_local(local, config_.viewpoints.lattice_resolution_m, base);
   subspaces_.update_from_frontiers(clusters, trav_, 3 * static_cast<size_t>(config_.frontier_cluster_min_cells));
   const std::vector<size_t> exploring = subspaces_.exploring();
   result.exploring_subspaces = exploring.size();
@@ -308,7 +308,10 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     }
     if (routed) {
       result.mode = "global";
-    } else if (subspaces_.exploring().empty() && subspaces_.num_unreachable() == 0) {
+    } else if (!subspaces_.exploring().empty()) {
+      // Goals found unreachable this cycle are marked; try the rest next cycle.
+      result.mode = "global_retry";
+    } else if (subspaces_.num_unreachable() == 0) {
       result.status = PlanStatus::kDone;
       result.mode = "done";
     } else {

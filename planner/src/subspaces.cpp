@@ -44,7 +44,8 @@ Eigen::Vector3d Subspaces::centre_W(size_t cell) const {
                                            (z + 0.5) * config_.cell_height_m);
 }
 
-void Subspaces::update_from_local(const LocalViewpoints& local, double inner_margin_m) {
+void Subspaces::update_from_local(const LocalViewpoints& local, double inner_margin_m,
+                                  const Eigen::Vector3d& robot_W) {
   Eigen::AlignedBox3d inner = local.horizon_W;
   inner.min().head<2>().array() += inner_margin_m;
   inner.max().head<2>().array() -= inner_margin_m;
@@ -55,7 +56,9 @@ void Subspaces::update_from_local(const LocalViewpoints& local, double inner_mar
     const Eigen::Vector3d probe(centre.x(), centre.y(), local.horizon_W.center().z());
     if (!inner.contains(probe) || cell_of(probe) != c) continue;
     judged[c] = 1;
-    frontiers_when_judged_[c] = frontiers_now_[c];
+    const Eigen::Vector3d d = (centre - robot_W).cwiseAbs();
+    const bool near = d.x() <= config_.cell_size_m && d.y() <= config_.cell_size_m && d.z() <= config_.cell_height_m;
+    if (near) frontiers_when_judged_[c] = frontiers_now_[c];
     state_[c] = SubspaceState::kCovered;
     goal_[c].reset();
     goal_gain_[c] = 0.0;
@@ -83,8 +86,8 @@ void Subspaces::update_from_frontiers(const std::vector<FrontierCluster>& cluste
     const bool reopen = state_[*c] == SubspaceState::kCovered &&
                         frontiers_now_[*c] > frontiers_when_judged_[*c] + reopen_margin_cells;
     if (state_[*c] == SubspaceState::kCovered && !reopen) continue;
-    const auto floor = trav.floor_near(f.centroid_W, 3.0, 4.0);
-    if (!floor) continue;
+    const auto floor = trav.floor_near(f.centroid_W, 3.0, 6.0);
+    if (!floor || !trav.on_ground_of_size(*floor, kMinGroundCells)) continue;
     state_[*c] = SubspaceState::kExploring;
     goal_[*c] = floor;
     goal_gain_[*c] = 0.0;

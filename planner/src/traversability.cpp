@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <unordered_set>
 
 namespace oto::planner {
 
@@ -119,6 +120,17 @@ double TraversabilityMap::compute_clearance(size_t cell) const {
     }
   }
   return std::max(nearest, 0.01);  // traversable cells never read as 0
+}
+
+bool TraversabilityMap::on_ground_of_size(size_t cell, size_t min_cells) const {
+  if (!is_traversable(cell)) return false;
+  std::vector<size_t> queue{cell};
+  std::unordered_set<size_t> seen{cell};
+  for (size_t head = 0; head < queue.size() && seen.size() < min_cells; ++head)
+    for_each_neighbour(queue[head], [&](size_t n, double) {
+      if (seen.insert(n).second) queue.push_back(n);
+    });
+  return seen.size() >= min_cells;
 }
 
 std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, double max_drop_m,

@@ -18,6 +18,7 @@
 #include "planner_config.hpp"
 #include "planner_driver.hpp"
 #include "oto/sim/errors.hpp"
+#include "oto/sim/regions.hpp"
 #include "oto/sim/render.hpp"
 #include "oto/sim/route_driver.hpp"
 #include "oto/sim/run_output.hpp"
@@ -145,6 +146,15 @@ int run(const Args& args) {
       .add("reachable_area_m2", gt.reachable_area_m2(), 2)
       .add("view_poses", static_cast<uint64_t>(gt.num_view_poses));
   summary.add("ground_truth", truth);
+  if (!scenario.spec().regions.empty()) {
+    sim::JsonObject regions;
+    for (const auto& r : sim::region_results(scenario.spec().regions, gt, result.observed_voxels, result.trajectory)) {
+      sim::JsonObject one;
+      one.add_bool("visited", r.visited).add("coverage", r.coverage, 4);
+      regions.add(r.name, one);
+    }
+    summary.add("regions", regions);
+  }
   if (planner_driver) {
     std::vector<double> total, frontier;
     for (const auto& c : planner_driver->cycles()) {

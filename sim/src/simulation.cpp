@@ -125,6 +125,7 @@ RunResult run_simulation(const SimWorld& world, const VehicleConfig& vehicle_con
   r.trajectory.push_back({r.sim_time_s, vehicle.state().pose.position_W});
   r.trajectory_yaw_rad.push_back(vehicle.state().pose.yaw_rad);
   r.render_points_W = coverage.render_points_W();
+  r.observed_voxels = coverage.observed_flags();
   r.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   return r;
 }

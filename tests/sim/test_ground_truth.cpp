@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "oto/sim/coverage.hpp"
+#include "oto/sim/regions.hpp"
 #include "oto/sim/route_driver.hpp"
 #include "oto/sim/scenario.hpp"
 
@@ -117,6 +118,21 @@ TEST_F(MiniGroundTruth, RouteThroughOneRoomCoversThatRoomsShare) {
   EXPECT_LT(leak, 0.5 * (1.0 - share)) << "share " << share << " coverage " << r.coverage;
   EXPECT_GT(share, 0.1);
   EXPECT_LT(share, 0.6);
+
+  // The per-region report agrees: room_a entered and covered, the room the
+  // route never enters not visited and far less covered.
+  const auto report = region_results(regions, gt, r.observed_voxels, r.trajectory);
+  ASSERT_EQ(report.size(), regions.size());
+  for (const RegionResult& rr : report) {
+    if (rr.name == "room_a") {
+      EXPECT_TRUE(rr.visited);
+      EXPECT_NEAR(rr.coverage, room_cov, 1e-12);
+      EXPECT_EQ(rr.observable, in_room);
+    } else if (rr.name == "room_b") {
+      EXPECT_FALSE(rr.visited);
+      EXPECT_LT(rr.coverage, 0.5);
+    }
+  }
 }
 
 }  // namespace

@@ -28,10 +28,13 @@ class Subspaces {
 
   // Cells whose centre lies in the inner part of the horizon are judged by the
   // local viewpoints: exploring if one of their viewpoints has gain, else covered.
-  void update_from_local(const LocalViewpoints& local, double inner_margin_m);
+  // The frontier cells a cell holds are accepted as unresolvable (its
+  // baseline) only when the robot is in or next to it: frontiers seen from
+  // afar, with no viewpoint near enough to see them, must still be visited.
+  void update_from_local(const LocalViewpoints& local, double inner_margin_m, const Eigen::Vector3d& robot_W);
   // Unseen cells containing a frontier cluster become exploring, with a goal
   // near the cluster (none found: left unseen). A covered cell re-opens when
-  // it holds clearly more frontier cells than when it was last judged.
+  // it holds clearly more frontier cells than its baseline.
   void update_from_frontiers(const std::vector<FrontierCluster>& clusters, const TraversabilityMap& trav,
                              size_t reopen_margin_cells);
   void mark_unreachable(size_t cell) { unreachable_[cell] = 1; }
@@ -57,6 +60,7 @@ class Subspaces {
   std::vector<uint8_t> unreachable_;
   std::vector<size_t> frontiers_when_judged_;
   std::vector<size_t> frontiers_now_;
+  static constexpr size_t kMinGroundCells = 200;  // 18 m² at 0.3 m: not the top of a box or a wall
 };
 
 }  // namespace oto::planner

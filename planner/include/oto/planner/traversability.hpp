@@ -62,6 +62,11 @@ class TraversabilityMap {
   // else within radius_m horizontally (nearest first), else nullopt.
   std::optional<size_t> floor_near(const Eigen::Vector3d& p_W, double max_drop_m, double radius_m) const;
 
+  // True if the traversable cells connected to `cell` number at least
+  // min_cells: tells the ground from islands (the tops of boxes and walls are
+  // floor with free space above, but the vehicle cannot get onto them).
+  bool on_ground_of_size(size_t cell, size_t min_cells) const;
+
   // Traversable neighbours of a traversable floor cell: f(neighbour, step length in m).
   template <class F>
   void for_each_neighbour(size_t cell, F&& f) const;

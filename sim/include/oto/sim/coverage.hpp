@@ -23,6 +23,7 @@ class CoverageTracker {
   double explored_volume_m3() const;
   size_t observed_observable_voxels() const { return observed_observable_; }
   bool observed(size_t grid_index) const { return observed_[grid_index] != 0; }
+  const std::vector<uint8_t>& observed_flags() const { return observed_; }  // per ground-truth voxel
   const std::vector<Eigen::Vector3f>& render_points_W() const { return render_points_; }
 
  private:

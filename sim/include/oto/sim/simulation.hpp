@@ -18,7 +18,7 @@ namespace oto::sim {
 struct SimConfig {
   double vehicle_rate_hz = 50.0;
   double planning_period_s = 1.0;
-  double time_cap_s = 3600.0;       // sim seconds
+  double time_cap_s = 7200.0;       // sim seconds (the paper reports runs past 4000 s on the garage)
   double stuck_timeout_s = 60.0;    // no progress for this long ends the run
   double stuck_radius_m = 0.5;      // progress = leaving this radius
   double distance_step_m = 0.2;     // distance accumulates steps of at least this (CMU)
@@ -53,6 +53,7 @@ struct RunResult {
   std::vector<TrajectorySample> trajectory;
   std::vector<double> trajectory_yaw_rad;
   std::vector<Eigen::Vector3f> render_points_W;
+  std::vector<uint8_t> observed_voxels;  // per ground-truth voxel: hit by a scan
   std::vector<TrajectorySample> collision_events;  // where and when the body touched the mesh
 };
 
