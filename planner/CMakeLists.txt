@@ -18,6 +18,7 @@ add_library(oto_planner
   src/line_of_sight.cpp
   src/surface_coverage.cpp
   src/viewpoints.cpp
+  src/viewpoint_graph.cpp
   src/viewpoint_selection.cpp
   src/roadmap.cpp
   src/subspaces.cpp

@@ -21,6 +21,7 @@ endfunction()
 oto_planner_test(test_map_frontier planner/test_map_frontier.cpp)
 oto_planner_test(test_traversability planner/test_traversability.cpp)
 oto_planner_test(test_visibility planner/test_visibility.cpp)
+oto_planner_test(test_viewpoint_graph planner/test_viewpoint_graph.cpp)
 oto_planner_test(test_path_smoothing planner/test_path_smoothing.cpp)
 
 oto_test(test_raycaster sim/test_raycaster.cpp)

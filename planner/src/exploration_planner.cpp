@@ -1,6 +1,7 @@
 #include "oto/planner/exploration_planner.hpp"
 
 #include "oto/planner/path_smoothing.hpp"
+#include "oto/planner/viewpoint_graph.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -122,6 +123,7 @@ std::optional<Path> ExplorationPlanner::path_through(const std::vector<size_t>& 
 PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   const auto t_start = Clock::now();
   PlanResult result;
+  const size_t searches0 = search_.searches(), expansions0 = search_.expansions();
   trav_.invalidate();
   const Eigen::Vector3d base = robot.position_W;
   roadmap_.add_pose(base, trav_);
@@ -200,20 +202,20 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
 
   // Local tour, ending toward the global goal if there is one.
   t0 = Clock::now();
+  const ViewpointGraph graph(local, trav_);
   std::map<std::pair<size_t, size_t>, double> pair_cache;
   TourCosts costs;
   costs.between = [&](int i, int j) {
-    const size_t a = local.viewpoints[i].floor_cell, b = local.viewpoints[j].floor_cell;
-    const auto key = std::minmax(a, b);
+    const Viewpoint &va = local.viewpoints[i], &vb = local.viewpoints[j];
+    const auto key = std::minmax(va.floor_cell, vb.floor_cell);
     auto it = pair_cache.find(key);
     if (it == pair_cache.end()) {
-      const Eigen::Vector3d pa = trav_.base_W(a), pb = trav_.base_W(b);
-      double d = (pa - pb).norm();
-      if (!straight_traversable(trav_, pa, pb)) {
-        // Bounded, weighted search (tour ordering needs good estimates, not
-        // optimal paths): a detour it cannot find is priced as twice the distance.
-        const auto path = search_.astar(a, b, 4'000, 1.5);
-        d = path ? path->length_m : 2.0 * d;
+      double d = graph.distance_m(va.lattice_node, vb.lattice_node);
+      if (!std::isfinite(d)) {
+        // The coarse graph is split (a narrow door): a bounded, weighted grid
+        // search; a detour it cannot find is priced as twice the distance.
+        const auto path = search_.astar(va.floor_cell, vb.floor_cell, 4'000, 1.5);
+        d = path ? path->length_m : 2.0 * (va.base_W - vb.base_W).norm();
       }
       it = pair_cache.emplace(key, d).first;
     }
@@ -323,6 +325,8 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   }
   result.times.paths_ms = ms_since(t0);
   result.times.total_ms = ms_since(t_start);
+  result.searches = search_.searches() - searches0;
+  result.search_expansions = search_.expansions() - expansions0;
   return result;
 }
 

@@ -51,6 +51,7 @@ std::optional<GridPath> PathSearch::astar(size_t start, size_t goal, size_t max_
     generation_ = 1;
   }
   auto seen = [&](size_t c) { return stamp_[c] == generation_; };
+  ++searches_;
   const Eigen::Vector3d goal_W = map.center_W(goal);
   stamp_[start] = generation_;
   g_[start] = 0.0;
@@ -65,6 +66,7 @@ std::optional<GridPath> PathSearch::astar(size_t start, size_t goal, size_t max_
     if (cur.cell == goal)
       return unwind(map, [&](size_t c) { return static_cast<size_t>(parent_[c]); }, start, goal, cur.g);
     ++expansions;
+    ++expansions_;
     trav_.for_each_neighbour(cur.cell, [&](size_t n, double step_m) {
       const double ng = cur.g + trav_.step_cost(cur.cell, n, step_m);
       if (seen(n) && g_[n] <= ng) return;

@@ -49,7 +49,9 @@ LocalViewpoints build_viewpoints(const TraversabilityMap& trav, const SurfaceCov
   for (int j = -n; j <= n; ++j)
     for (int i = -n; i <= n; ++i) {
       const Eigen::Vector3d top(x0 + i * res, y0 + j * res, robot_base_W.z() + config.horizon_half_height_m);
-      const auto floor = trav.floor_near(top, 2.0 * config.horizon_half_height_m, 0.0);
+      // Snap to a floor cell within half a lattice step: a lattice point in a
+      // narrow door often misses the door's few traversable columns.
+      const auto floor = trav.floor_near(top, 2.0 * config.horizon_half_height_m, 0.5 * res);
       if (!floor) continue;
       const auto d = robot_field.distance_m(*floor);
       if (!d) continue;
@@ -57,8 +59,11 @@ LocalViewpoints build_viewpoints(const TraversabilityMap& trav, const SurfaceCov
       v.floor_cell = *floor;
       v.base_W = trav.base_W(*floor);
       v.path_distance_m = *d;
+      v.lattice_node = static_cast<int>(out.lattice.size());
+      out.lattice.push_back({v.floor_cell, v.base_W, i, j});
       candidates.push_back(std::move(v));
     }
+  out.lattice_half = n;
   out.num_candidates = candidates.size();
 
   // Visibility: bucket candidates by coverage-range cells, test each target

@@ -88,13 +88,15 @@ void render(const sim::Scenario& scenario, const sim::RunResult& result, const s
 
 std::string cycles_csv(const std::vector<apps::CycleRecord>& cycles) {
   std::string text = "t_s,mode,frontiers_ms,viewpoints_ms,selection_ms,global_ms,paths_ms,total_ms,"
-                     "frontier_cells,candidates,selected,exploring_subspaces,target_blocks,target_weight,tour_gain\n";
+                     "frontier_cells,candidates,selected,exploring_subspaces,target_blocks,target_weight,tour_gain,"
+                     "searches,search_expansions\n";
   char line[256];
   for (const auto& c : cycles) {
-    std::snprintf(line, sizeof(line), "%.1f,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%zu,%zu,%zu,%zu,%zu,%.0f,%.0f\n", c.t_s,
+    std::snprintf(line, sizeof(line), "%.1f,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%zu,%zu,%zu,%zu,%zu,%.0f,%.0f,%zu,%zu\n", c.t_s,
                   c.mode.c_str(), c.times.frontiers_ms, c.times.viewpoints_ms, c.times.selection_ms,
                   c.times.global_ms, c.times.paths_ms, c.times.total_ms, c.frontier_cells, c.candidates,
-                  c.selected, c.exploring, c.targets, c.target_weight, c.tour_gain);
+                  c.selected, c.exploring, c.targets, c.target_weight, c.tour_gain, c.searches,
+                  c.search_expansions);
     text += line;
   }
   return text;

@@ -16,6 +16,7 @@ struct CycleRecord {
   planner::StageTimes times;
   size_t frontier_cells = 0, candidates = 0, selected = 0, exploring = 0, targets = 0;
   double target_weight = 0, tour_gain = 0;
+  size_t searches = 0, search_expansions = 0;
   std::string mode;
 };
 
@@ -28,7 +29,8 @@ class PlannerDriver : public sim::Driver {
   sim::DriverCommand plan(const sim::DriverInput& in) override {
     const planner::PlanResult r = planner_.plan(in.vehicle.pose, in.t_s);
     cycles_.push_back({in.t_s, r.times, r.frontier_cells, r.viewpoint_candidates, r.selected_viewpoints,
-                       r.exploring_subspaces, r.target_blocks, r.target_weight, r.tour_gain, r.mode});
+                       r.exploring_subspaces, r.target_blocks, r.target_weight, r.tour_gain, r.searches,
+                       r.search_expansions, r.mode});
     sim::DriverCommand cmd;
     if (r.status == planner::PlanStatus::kDone) cmd.status = sim::DriverStatus::kDone;
     else if (r.status == planner::PlanStatus::kStuck) cmd.status = sim::DriverStatus::kStuck;

@@ -60,6 +60,7 @@ struct PlanResult {
   size_t target_blocks = 0;
   double target_weight = 0;    // uncovered surface + frontier cells in the horizon
   double tour_gain = 0;
+  size_t searches = 0, search_expansions = 0;  // A* work this cycle
   std::string mode;          // "local", "global", "done", "stuck"
 };
 
@@ -72,6 +73,7 @@ class ExplorationPlanner {
 
   const OccupancyMap& map() const { return map_; }
   const TraversabilityMap& traversability() const { return trav_; }
+  const Subspaces& subspaces() const { return subspaces_; }
   const std::vector<size_t>& frontier_cells() const { return frontiers_; }
 
  private:

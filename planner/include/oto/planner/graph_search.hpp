@@ -29,6 +29,9 @@ class PathSearch {
   // weight w > 1 trades optimality (cost at most w x optimal) for speed.
   std::optional<GridPath> astar(size_t start, size_t goal, size_t max_expansions = 2'000'000,
                                 double heuristic_weight = 1.0);
+  // Work done so far (for the planner's per-cycle statistics).
+  size_t searches() const { return searches_; }
+  size_t expansions() const { return expansions_; }
 
  private:
   const TraversabilityMap& trav_;
@@ -36,6 +39,7 @@ class PathSearch {
   std::vector<uint32_t> parent_;
   std::vector<uint32_t> stamp_;
   uint32_t generation_ = 0;
+  size_t searches_ = 0, expansions_ = 0;
 };
 
 // One-off search (allocates its scratch arrays).

@@ -29,12 +29,22 @@ struct Viewpoint {
   double path_distance_m = 0;   // from the robot over traversable cells (c_l)
   std::vector<int> targets;     // indices into the target list
   double gain = 0;              // summed target weights
+  int lattice_node = -1;        // index into LocalViewpoints::lattice
+};
+
+// A reachable lattice candidate, gain or not (the nodes of the viewpoint graph).
+struct LatticeNode {
+  size_t floor_cell = 0;
+  Eigen::Vector3d base_W;
+  int i = 0, j = 0;  // lattice coordinates relative to the horizon centre
 };
 
 struct LocalViewpoints {
   Eigen::AlignedBox3d horizon_W;
   std::vector<TargetBlock> targets;
   std::vector<Viewpoint> viewpoints;  // reachable candidates with at least one target
+  std::vector<LatticeNode> lattice;   // every reachable candidate
+  int lattice_half = 0;               // lattice coordinates run over [-half, half]
   size_t num_candidates = 0;          // reachable lattice candidates before the gain filter
 };
 
