@@ -99,6 +99,23 @@ double TraversabilityMap::proximity_penalty(size_t cell) const {
   return config_.proximity_cost * std::clamp((comfort_m_ - clearance_m(cell)) / span, 0.0, 1.0);
 }
 
+bool TraversabilityMap::supported(size_t cell) const {
+  // The footprint must stand on floor all round, not on the top of a wall:
+  // every 8-neighbour has floor at the same height or a step up or down.
+  const auto l = map_.grid().local(cell);
+  const auto& g = map_.grid();
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      bool found = false;
+      for (int dz = -config_.max_step_cells; dz <= config_.max_step_cells && !found; ++dz)
+        found = g.contains_local(l.x() + dx, l.y() + dy, l.z() + dz) &&
+                is_floor(g.index_of_local(l.x() + dx, l.y() + dy, l.z() + dz));
+      if (!found) return false;
+    }
+  return true;
+}
+
 double TraversabilityMap::compute_clearance(size_t cell) const {
   if (!is_floor(cell)) return 0.0;
   const auto l = map_.grid().local(cell);
@@ -119,6 +136,7 @@ double TraversabilityMap::compute_clearance(size_t cell) const {
       nearest = std::min(nearest, dist);
     }
   }
+  if (!supported(cell)) return 0.0;
   return std::max(nearest, 0.01);  // traversable cells never read as 0
 }
 

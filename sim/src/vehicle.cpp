@@ -36,6 +36,9 @@ double turn_at(const std::vector<Eigen::Vector3d>& w, size_t k) {
 
 // How close the vehicle comes to a sharp corner before it turns.
 constexpr double kCornerReach_m = 0.1;
+// A new path is taken at once when the vehicle is at most this much faster
+// than the path's initial turn allows.
+constexpr double kSwitchSlack_mps = 0.1;
 
 }  // namespace
 
@@ -96,17 +99,24 @@ Vehicle::Track Vehicle::make_track(const Path& path) const {
 void Vehicle::set_path(const Path& path) {
   Track next = make_track(path);
   pending_.reset();
-  if (!next.empty() && !track_.empty() && state_.speed_mps > config_.corner_speed_mps) {
-    // A new path that turns away from the heading is not taken at speed: the
-    // vehicle brakes along the path it is on (which was clear) and switches
-    // once it is slow enough to turn where it stands.
-    const Guidance g = guidance(next);
-    if (std::abs(heading_error(g.carrot)) > config_.turn_in_place_heading_error_rad) {
-      pending_ = std::move(next);
-      return;
-    }
+  // A new path that turns away from the heading is not taken faster than the
+  // turn allows: the vehicle brakes along the path it is on (which was clear)
+  // and switches once it is slow enough, instead of swinging wide at speed.
+  if (!next.empty() && !track_.empty() && state_.speed_mps > speed_for_turn(next) + kSwitchSlack_mps) {
+    pending_ = std::move(next);
+    return;
   }
   track_ = std::move(next);
+}
+
+double Vehicle::speed_for_heading_error(double err) const {
+  const double full = config_.full_speed_heading_error_rad;
+  const double stop = config_.turn_in_place_heading_error_rad;
+  return config_.max_speed_mps * std::clamp((stop - std::abs(err)) / (stop - full), 0.0, 1.0);
+}
+
+double Vehicle::speed_for_turn(Track& t) const {
+  return std::max(config_.corner_speed_mps, speed_for_heading_error(heading_error(guidance(t).carrot)));
 }
 
 double Vehicle::heading_error(const Eigen::Vector2d& carrot) const {
@@ -193,9 +203,13 @@ Vehicle::Guidance Vehicle::guidance(Track& t) const {
 }
 
 StepOutcome Vehicle::step(double dt_s) {
-  if (pending_ && (track_.empty() || state_.speed_mps <= config_.corner_speed_mps)) {
-    track_ = std::move(*pending_);
-    pending_.reset();
+  double pending_speed = 0.0;
+  if (pending_) {
+    pending_speed = speed_for_turn(*pending_);
+    if (track_.empty() || state_.speed_mps <= pending_speed + kSwitchSlack_mps) {
+      track_ = std::move(*pending_);
+      pending_.reset();
+    }
   }
   if (track_.empty()) {
     // Without a path the vehicle brakes to a stop, still rolling straight.
@@ -210,15 +224,12 @@ StepOutcome Vehicle::step(double dt_s) {
     if (!pending_) return StepOutcome::kArrived;
     return step(dt_s);  // the waiting path takes over at once
   }
-  if (pending_) g.speed_limit_mps = std::min(g.speed_limit_mps, config_.corner_speed_mps);
+  if (pending_) g.speed_limit_mps = std::min(g.speed_limit_mps, pending_speed);
   const double err = heading_error(g.carrot);
   const double w_max = config_.max_yaw_rate_dps * std::numbers::pi / 180.0;
   state_.yaw_rate_rps = std::clamp(config_.yaw_gain_per_s * err, -w_max, w_max);
 
-  const double full = config_.full_speed_heading_error_rad;
-  const double stop = config_.turn_in_place_heading_error_rad;
-  const double heading_frac = std::clamp((stop - std::abs(err)) / (stop - full), 0.0, 1.0);
-  const double v_target = std::min(config_.max_speed_mps * heading_frac, g.speed_limit_mps);
+  const double v_target = std::min(speed_for_heading_error(err), g.speed_limit_mps);
   const double dv = std::clamp(v_target - state_.speed_mps, -config_.max_accel_mps2 * dt_s,
                                config_.max_accel_mps2 * dt_s);
   state_.speed_mps = std::max(0.0, state_.speed_mps + dv);

@@ -98,5 +98,31 @@ TEST(Traversability, KeepsClearOfWalls) {
   EXPECT_TRUE(trav.is_traversable(*mid));
 }
 
+TEST(Traversability, TopOfALowWallIsNotFloor) {
+  // A 0.3 m thick, 0.5 m high wall in a room: its top is occupied with free
+  // space above (and nothing overhead), but the footprint would not stand on it.
+  testing::AnalyticWorld w;
+  w.add_room(0, 0, 10, 6, 3.0);
+  w.boxes.emplace_back(Eigen::Vector3d(4.95, 1, 0), Eigen::Vector3d(5.25, 5, 0.5));
+  OccupancyMap::Config c = map_config();
+  c.bounds_W = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(11, 7, 4));
+  OccupancyMap map(c);
+  for (double x : {1.5, 3.0, 7.0, 8.5})
+    for (double y : {0.6, 3.0, 5.4}) map.insert(testing::lidar_scan(w, {x, y, 0.75}));
+  const TraversabilityMap trav(map, TraversabilityMap::Config{});
+  std::optional<size_t> top;
+  for (double z = 0.9; z > 0.2 && !top; z -= 0.3) {
+    const auto cell = map.index_W({5.1, 3.0, z});
+    if (cell && map.state(*cell) == CellState::kOccupied) top = cell;
+  }
+  ASSERT_TRUE(top);
+  EXPECT_TRUE(trav.is_floor(*top));
+  EXPECT_FALSE(trav.is_traversable(*top));
+  // The room's floor beside it is traversable.
+  const auto floor = trav.floor_near({2.5, 3.0, 0.3}, 1.0, 0.0);
+  ASSERT_TRUE(floor);
+  EXPECT_TRUE(trav.is_traversable(*floor));
+}
+
 }  // namespace
 }  // namespace oto::planner

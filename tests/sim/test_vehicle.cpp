@@ -140,5 +140,39 @@ TEST(Vehicle, FollowsAPathThatReversesOntoItself) {
   EXPECT_NEAR(v.state().pose.position_W.y(), 5.0, 0.3);
 }
 
+TEST(Vehicle, SharpNewPathWaitsWhileBrakingOnTheOldOne) {
+  // At full speed along +x, a replan sends the vehicle left (a 90 degree
+  // turn at its position). It must not swing wide: it brakes on the old
+  // path, then turns where it is slow enough, and gets to the new goal.
+  const TriangleMesh m = open_floor();
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  const VehicleConfig cfg;
+  Vehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  v.set_path(path_of({{40, 0, 0}}));
+  while (v.state().pose.position_W.x() < 10.0) v.step(kDt);
+  ASSERT_NEAR(v.state().speed_mps, cfg.max_speed_mps, 1e-9);
+  const double x_switch = v.state().pose.position_W.x();
+  v.set_path(path_of({{x_switch, 10, 0}}));
+  double max_dx = 0.0, min_y = 0.0, y_while_fast = 0.0;
+  bool braking = true;
+  int steps = 0;
+  while (v.has_path() && steps++ < 5000) {
+    v.step(kDt);
+    max_dx = std::max(max_dx, v.state().pose.position_W.x() - x_switch);
+    min_y = std::min(min_y, v.state().pose.position_W.y());
+    // Until it has slowed down, it stays on the old path.
+    braking = braking && v.state().speed_mps > cfg.corner_speed_mps + 0.15;
+    if (braking) y_while_fast = std::max(y_while_fast, std::abs(v.state().pose.position_W.y()));
+  }
+  EXPECT_LT(y_while_fast, 0.01);
+  // Braking from 2 m/s to corner speed at 2.5 m/s^2 takes 0.77 m; the turn
+  // itself adds little. A swing at speed would overshoot by well over a metre.
+  EXPECT_LT(max_dx, 0.9);
+  EXPECT_GT(min_y, -0.05);
+  EXPECT_NEAR(v.state().pose.position_W.y(), 10.0, 0.3);
+  EXPECT_EQ(v.refused_steps(), 0);
+}
+
 }  // namespace
 }  // namespace oto::sim

@@ -1,8 +1,9 @@
 #pragma once
 // Where a ground vehicle can drive, judged from the robot's own map: a floor
 // cell is an occupied cell with known free space above it; it is traversable
-// when no occupied cell lies within the footprint (plus a hard margin) at
-// body height. Between the hard margin and a wider comfort margin a cell is
+// when its neighbours are floor too (the footprint is supported: the top of a
+// wall is not a floor) and no occupied cell lies within the footprint (plus a
+// hard margin) at body height. Between the hard margin and a wider comfort margin a cell is
 // traversable but dearer to cross, so paths keep to the middle of corridors
 // and round corners widely, yet still pass doors only a little wider than
 // the vehicle. Floor cells in the same column at different heights are separate
@@ -73,6 +74,7 @@ class TraversabilityMap {
 
  private:
   double compute_clearance(size_t cell) const;  // 0 if not traversable
+  bool supported(size_t cell) const;
   uint8_t cached(size_t cell) const;
   bool is_known_floor(int64_t x, int64_t y, int64_t z) const;
 

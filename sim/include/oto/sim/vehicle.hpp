@@ -44,8 +44,9 @@ class Vehicle {
   const VehicleConfig& config() const { return config_; }
   const VehicleState& state() const { return state_; }
 
-  // Replaces the current path (empty = stop). A path that turns away from the
-  // heading waits while the vehicle brakes along the current one.
+  // Replaces the current path (empty = stop). A path whose first turn is too
+  // sharp for the current speed waits while the vehicle brakes along the
+  // current one.
   void set_path(const Path& path);
   bool has_path() const { return !track_.empty() || pending_.has_value(); }
   StepOutcome step(double dt_s);
@@ -73,6 +74,8 @@ class Vehicle {
   Guidance guidance(Track& t) const;
   void advance_projection(Track& t) const;
   double heading_error(const Eigen::Vector2d& carrot) const;
+  double speed_for_heading_error(double err) const;  // the follower's speed law
+  double speed_for_turn(Track& t) const;             // how fast the vehicle may take a new path
   StepOutcome move(double ds);  // forward along the heading, refused if it cannot stand there
 
   VehicleConfig config_;
