@@ -235,9 +235,13 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   // would otherwise pull the robot back and forth between the two modes.
   if (global_commit_) {
     const auto g = subspaces_.goal(*global_commit_);
-    const bool valid = g && subspaces_.state(*global_commit_) == SubspaceState::kExploring &&
-                       !subspaces_.unreachable(*global_commit_) && t_s - global_commit_time_s_ < 90.0 &&
-                       (trav_.base_W(*g) - base).norm() > 2.0;
+    const bool still_exploring = g && subspaces_.state(*global_commit_) == SubspaceState::kExploring;
+    const bool reached = still_exploring && (trav_.base_W(*g) - base).norm() <= 2.0;
+    // Arrived and the cell is still exploring: what is left there cannot be
+    // resolved from the ground (sending the robot back would loop).
+    if (reached) subspaces_.accept_as_covered(*global_commit_);
+    const bool valid = still_exploring && !reached && !subspaces_.unreachable(*global_commit_) &&
+                       t_s - global_commit_time_s_ < 90.0;
     if (!valid) global_commit_.reset();
   }
   const bool local_worth = tour && !tour->viewpoints.empty() &&

@@ -86,12 +86,21 @@ void Subspaces::update_from_frontiers(const std::vector<FrontierCluster>& cluste
     const bool reopen = state_[*c] == SubspaceState::kCovered &&
                         frontiers_now_[*c] > frontiers_when_judged_[*c] + reopen_margin_cells;
     if (state_[*c] == SubspaceState::kCovered && !reopen) continue;
-    const auto floor = trav.floor_near(f.centroid_W, 3.0, 6.0);
+    // Frontiers more than 2 m above any floor nearby are out of a ground
+    // robot's reach (the tops of walls): no goal for them.
+    const auto floor = trav.floor_near(f.centroid_W, 2.0, 6.0);
     if (!floor || !trav.on_ground_of_size(*floor, kMinGroundCells)) continue;
     state_[*c] = SubspaceState::kExploring;
     goal_[*c] = floor;
     goal_gain_[*c] = 0.0;
   }
+}
+
+void Subspaces::accept_as_covered(size_t cell) {
+  frontiers_when_judged_[cell] = frontiers_now_[cell];
+  state_[cell] = SubspaceState::kCovered;
+  goal_[cell].reset();
+  goal_gain_[cell] = 0.0;
 }
 
 std::vector<size_t> Subspaces::exploring() const {

@@ -137,7 +137,7 @@ void Vehicle::advance_projection(Track& t) const {
     // that reverses onto itself would otherwise keep the carrot flipping
     // around that vertex), or when the next segment is strictly closer (never
     // jump over a stretch that doubles back).
-    const double reach = turn_at(w, t.segment + 1) > config_.turn_in_place_heading_error_rad
+    const double reach = turn_at(w, t.segment + 1) > config_.full_speed_heading_error_rad
                              ? kCornerReach_m
                              : 0.5 * config_.lookahead_m;
     const bool near_end = (xy(w[t.segment + 1]) - p).norm() < reach;
@@ -173,10 +173,11 @@ Vehicle::Guidance Vehicle::guidance(Track& t) const {
       carrot_set = true;
     }
     const double turn = turn_at(w, k);
-    if (!carrot_set && turn > config_.turn_in_place_heading_error_rad) {
-      // The carrot does not round a sharp corner: the vehicle drives to the
-      // vertex (slowed to corner speed) and turns there. Rounding it would
-      // cut the corner by up to a lookahead, into a door jamb.
+    if (!carrot_set && turn > config_.full_speed_heading_error_rad) {
+      // The carrot does not round a corner the path did not round itself
+      // (planned paths get arcs where there is room): the vehicle drives to
+      // the vertex, slowed for the turn, and turns there. Rounding it would
+      // cut the corner by up to a lookahead, into a door jamb or a car.
       g.carrot = xy(w[k]);
       carrot_set = true;
     }

@@ -38,6 +38,9 @@ class Subspaces {
   void update_from_frontiers(const std::vector<FrontierCluster>& clusters, const TraversabilityMap& trav,
                              size_t reopen_margin_cells);
   void mark_unreachable(size_t cell) { unreachable_[cell] = 1; }
+  // The robot stood at the cell's goal and what kept it exploring is still
+  // there: its frontiers become its baseline and it is covered.
+  void accept_as_covered(size_t cell);
 
   size_t size() const { return state_.size(); }
   SubspaceState state(size_t cell) const { return state_[cell]; }
