@@ -19,14 +19,30 @@ void ViewpointConfig::validate() const {
   if (target_block_cells < 1) throw std::invalid_argument("target_block_cells: must be >= 1");
 }
 
+namespace {
+
+// The sensor model with its constants computed once by the caller.
+struct SensorCone {
+  double range_sq, min_range_sq, tan_fov;
+  SensorCone(double range_m, const ViewpointConfig& config)
+      : range_sq(range_m * range_m),
+        min_range_sq(config.min_range_m * config.min_range_m),
+        tan_fov(std::tan(config.vertical_fov_half_deg * std::numbers::pi / 180.0)) {}
+  bool sees(const OccupancyMap& map, const Eigen::Vector3d& eye_W, const Eigen::Vector3d& p_W) const {
+    const Eigen::Vector3d d = p_W - eye_W;
+    const double dist_sq = d.squaredNorm();
+    if (dist_sq > range_sq || dist_sq < min_range_sq) return false;
+    // |elevation| <= fov  <=>  |dz| <= tan(fov) * horizontal distance.
+    if (std::abs(d.z()) > tan_fov * d.head<2>().norm()) return false;
+    return line_of_sight(map, eye_W, p_W);
+  }
+};
+
+}  // namespace
+
 bool sees(const OccupancyMap& map, const Eigen::Vector3d& eye_W, const Eigen::Vector3d& p_W, double range_m,
           const ViewpointConfig& config) {
-  const Eigen::Vector3d d = p_W - eye_W;
-  const double dist = d.norm();
-  if (dist > range_m || dist < config.min_range_m) return false;
-  const double elevation = std::atan2(d.z(), d.head<2>().norm()) * 180.0 / std::numbers::pi;
-  if (std::abs(elevation) > config.vertical_fov_half_deg) return false;
-  return line_of_sight(map, eye_W, p_W);
+  return SensorCone(range_m, config).sees(map, eye_W, p_W);
 }
 
 LocalViewpoints build_viewpoints(const TraversabilityMap& trav, const SurfaceCoverage& coverage,
@@ -78,6 +94,7 @@ LocalViewpoints build_viewpoints(const TraversabilityMap& trav, const SurfaceCov
   std::unordered_map<std::pair<int64_t, int64_t>, std::vector<int>, PairHash> buckets;
   for (int c = 0; c < static_cast<int>(candidates.size()); ++c) buckets[bucket(candidates[c].base_W)].push_back(c);
   const Eigen::Vector3d eye(0, 0, config.sensor_height_m);
+  const SensorCone cone(range, config);
   for (int t = 0; t < static_cast<int>(out.targets.size()); ++t) {
     const auto [bx, by] = bucket(out.targets[t].position_W);
     for (int64_t dy = -1; dy <= 1; ++dy)
@@ -86,7 +103,7 @@ LocalViewpoints build_viewpoints(const TraversabilityMap& trav, const SurfaceCov
         if (it == buckets.end()) continue;
         for (int c : it->second) {
           Viewpoint& v = candidates[c];
-          if (!sees(map, v.base_W + eye, out.targets[t].position_W, range, config)) continue;
+          if (!cone.sees(map, v.base_W + eye, out.targets[t].position_W)) continue;
           v.targets.push_back(t);
           v.gain += out.targets[t].weight;
         }
