@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <unordered_set>
 
 namespace oto::planner {
 
@@ -36,6 +35,7 @@ TraversabilityMap::TraversabilityMap(const OccupancyMap& map, const Config& conf
         disk_.push_back({dx, dy, static_cast<int>(std::lround(1e3 * res * std::hypot(dx, dy)))});
   std::stable_sort(disk_.begin(), disk_.end(), [](const auto& a, const auto& b) { return a[2] < b[2]; });
   cache_.assign(map.grid().size(), 0);
+  floor_cache_.assign(map.grid().size(), 0);
   fill_cells_ = static_cast<int>(std::ceil(config_.floor_fill_m / res));
   for (int dz = -3; dz <= 3; ++dz)
     for (int dy = -1; dy <= 1; ++dy)
@@ -43,13 +43,22 @@ TraversabilityMap::TraversabilityMap(const OccupancyMap& map, const Config& conf
         step_m_[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 3)] = res * std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-void TraversabilityMap::invalidate() { std::fill(cache_.begin(), cache_.end(), 0); }
+void TraversabilityMap::invalidate() {
+  std::fill(cache_.begin(), cache_.end(), 0);
+  std::fill(floor_cache_.begin(), floor_cache_.end(), 0);
+}
 
 bool TraversabilityMap::is_known_floor(int64_t x, int64_t y, int64_t z) const {
   return map_.state_local(x, y, z) == CellState::kOccupied && map_.state_local(x, y, z + 1) == CellState::kFree;
 }
 
 bool TraversabilityMap::is_floor(size_t cell) const {
+  uint8_t& c = floor_cache_[cell];
+  if (c == 0) c = compute_floor(cell) ? 2 : 1;
+  return c == 2;
+}
+
+bool TraversabilityMap::compute_floor(size_t cell) const {
   const auto l = map_.grid().local(cell);
   const CellState s = map_.state(cell);
   if (s == CellState::kOccupied) return map_.state_local(l.x(), l.y(), l.z() + 1) == CellState::kFree;
@@ -142,13 +151,20 @@ double TraversabilityMap::compute_clearance(size_t cell) const {
 
 bool TraversabilityMap::on_ground_of_size(size_t cell, size_t min_cells) const {
   if (!is_traversable(cell)) return false;
+  if (bfs_stamp_.size() != cache_.size()) bfs_stamp_.assign(cache_.size(), 0);
+  if (++bfs_generation_ == 0) {  // wrapped: clear the stamps once
+    std::fill(bfs_stamp_.begin(), bfs_stamp_.end(), 0);
+    bfs_generation_ = 1;
+  }
   std::vector<size_t> queue{cell};
-  std::unordered_set<size_t> seen{cell};
-  for (size_t head = 0; head < queue.size() && seen.size() < min_cells; ++head)
+  bfs_stamp_[cell] = bfs_generation_;
+  for (size_t head = 0; head < queue.size() && queue.size() < min_cells; ++head)
     for_each_neighbour(queue[head], [&](size_t n, double) {
-      if (seen.insert(n).second) queue.push_back(n);
+      if (bfs_stamp_[n] == bfs_generation_) return;
+      bfs_stamp_[n] = bfs_generation_;
+      queue.push_back(n);
     });
-  return seen.size() >= min_cells;
+  return queue.size() >= min_cells;
 }
 
 std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, double max_drop_m,

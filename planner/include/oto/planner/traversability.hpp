@@ -75,6 +75,7 @@ class TraversabilityMap {
  private:
   double compute_clearance(size_t cell) const;  // 0 if not traversable
   bool supported(size_t cell) const;
+  bool compute_floor(size_t cell) const;
   uint8_t cached(size_t cell) const;
   bool is_known_floor(int64_t x, int64_t y, int64_t z) const;
 
@@ -87,6 +88,9 @@ class TraversabilityMap {
   std::vector<std::array<int, 3>> disk_;  // {dx, dy, centre distance in mm}, nearest first, within comfort_m_
   // 0 unknown, 1 not traversable, 2 + clearance in cm (capped at comfort_m_).
   mutable std::vector<uint8_t> cache_;
+  mutable std::vector<uint8_t> floor_cache_;  // is_floor per cell: 0 unknown, 1 no, 2 yes
+  mutable std::vector<uint32_t> bfs_stamp_;   // scratch of on_ground_of_size (generation stamps)
+  mutable uint32_t bfs_generation_ = 0;
   std::array<double, 63> step_m_;         // step lengths by (dx, dy, dz) offset, |dz| <= 3
 };
 
