@@ -13,6 +13,7 @@ add_library(oto_planner
   src/atsp_local_search.cpp
   src/tsplib.cpp
   src/frontier.cpp
+  src/frontier_tracker.cpp
   src/traversability.cpp
   src/graph_search.cpp
   src/line_of_sight.cpp
@@ -24,6 +25,7 @@ add_library(oto_planner
   src/subspaces.cpp
   src/exploration_planner.cpp
   src/path_smoothing.cpp
+  src/enclosed_region.cpp
 )
 target_include_directories(oto_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(oto_planner SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})

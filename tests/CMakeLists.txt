@@ -23,6 +23,7 @@ oto_planner_test(test_traversability planner/test_traversability.cpp)
 oto_planner_test(test_visibility planner/test_visibility.cpp)
 oto_planner_test(test_viewpoint_graph planner/test_viewpoint_graph.cpp)
 oto_planner_test(test_path_smoothing planner/test_path_smoothing.cpp)
+oto_planner_test(test_enclosed_region planner/test_enclosed_region.cpp)
 
 oto_test(test_raycaster sim/test_raycaster.cpp)
 oto_test(test_lidar sim/test_lidar.cpp)
@@ -58,3 +59,10 @@ add_executable(test_tare_mini scenario/test_tare_mini.cpp)
 target_link_libraries(test_tare_mini PRIVATE oto_app_config oto_sim oto_planner GTest::gtest_main oto_warnings)
 target_compile_definitions(test_tare_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_tare_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# Selective frontier updating against the full detector.
+oto_planner_test(test_frontier_tracker planner/test_frontier_tracker.cpp)
+add_executable(test_frontier_replay scenario/test_frontier_replay.cpp)
+target_link_libraries(test_frontier_replay PRIVATE oto_app_config oto_sim oto_planner GTest::gtest_main oto_warnings)
+target_compile_definitions(test_frontier_replay PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_frontier_replay DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

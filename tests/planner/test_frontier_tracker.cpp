@@ -1,0 +1,153 @@
+// Selective frontier updating: after every insert the tracker must hold
+// exactly what the full detector finds over the whole map, while touching
+// only a fraction of the known cells.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <stdexcept>
+
+#include "analytic_scans.hpp"
+#include "oto/planner/frontier.hpp"
+#include "oto/planner/frontier_tracker.hpp"
+#include "oto/planner/occupancy_map.hpp"
+
+namespace oto::planner {
+namespace {
+
+const Eigen::AlignedBox3d kBounds(Eigen::Vector3d(-20, -20, -1), Eigen::Vector3d(20, 20, 4));
+constexpr double kSensorHeight = 0.75;
+constexpr double kFootprintRadius = 0.3;
+constexpr double kBodyHeight = 1.0;
+
+OccupancyMap::Config map_config() {
+  OccupancyMap::Config c;
+  c.resolution_m = 0.3;
+  c.bounds_W = kBounds;
+  c.z_shift_m = OccupancyMap::z_shift_for_ground(0.0, c.resolution_m);
+  return c;
+}
+
+// A ceilinged room [0,10]x[0,8] with a 1.5 m door in the x = 10 wall
+// (y in [3, 4.5]), opening onto open ground.
+testing::AnalyticWorld room_with_door() {
+  testing::AnalyticWorld w;
+  w.boxes.emplace_back(Eigen::Vector3d(-0.2, -0.2, 0), Eigen::Vector3d(10.2, 0, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(-0.2, 8, 0), Eigen::Vector3d(10.2, 8.2, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(-0.2, 0, 0), Eigen::Vector3d(0, 8, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(10.2, 3, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(10, 4.5, 0), Eigen::Vector3d(10.2, 8, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(-0.2, -0.2, 3), Eigen::Vector3d(10.2, 8.2, 3.2));  // ceiling
+  return w;
+}
+
+// Ground poses every 0.5 m along a polyline: around the room, out the door.
+std::vector<Eigen::Vector3d> drive_path() {
+  const std::vector<Eigen::Vector3d> corners{{2, 2, 0}, {8, 2, 0}, {8, 3.75, 0}, {15, 3.75, 0}};
+  std::vector<Eigen::Vector3d> poses{corners.front()};
+  for (size_t i = 1; i < corners.size(); ++i) {
+    const Eigen::Vector3d d = corners[i] - corners[i - 1];
+    const int steps = static_cast<int>(std::ceil(d.norm() / 0.5));
+    for (int s = 1; s <= steps; ++s) poses.push_back(corners[i - 1] + d * (static_cast<double>(s) / steps));
+  }
+  return poses;
+}
+
+// One planner-style step: footprint, then scan (reported together).
+const std::vector<size_t>& step(OccupancyMap& map, const testing::AnalyticWorld& w, const Eigen::Vector3d& base) {
+  map.mark_footprint(base, kFootprintRadius, kBodyHeight);
+  return map.insert(testing::lidar_scan(w, base + Eigen::Vector3d(0, 0, kSensorHeight)));
+}
+
+std::vector<size_t> full(const OccupancyMap& map) { return FullFrontierDetector().detect(map, kBounds); }
+
+TEST(FrontierTracker, EqualsFullDetectorAfterEveryInsertAlongADrive) {
+  const auto w = room_with_door();
+  OccupancyMap map(map_config());
+  FrontierTracker tracker;
+  const auto poses = drive_path();
+  ASSERT_GE(poses.size(), 28u);
+  std::set<size_t> ever;
+  std::vector<double> ratio;  // checked / known, after the first scan
+  for (size_t k = 0; k < poses.size(); ++k) {
+    tracker.update(map, step(map, w, poses[k]));
+    ASSERT_EQ(tracker.cells(), full(map)) << "pose " << k;
+    ever.insert(tracker.cells().begin(), tracker.cells().end());
+    if (k > 0) ratio.push_back(static_cast<double>(tracker.last_checked()) / map.num_known_cells());
+    // The full detector evaluates every grid cell of the map.
+    EXPECT_LT(tracker.last_checked(), map.grid().size() / 10) << "pose " << k;
+  }
+  // Both directions were exercised: frontiers appeared (beyond the door) and
+  // were erased again (cleared as the robot drove out).
+  EXPECT_FALSE(tracker.cells().empty());
+  EXPECT_GT(ever.size(), tracker.cells().size() + 100);
+  // Selective: a step re-evaluates a part of the known map (the paper: 20-30%),
+  // a part that shrinks as the map grows (here 0.19 at the last pose). The
+  // 3x3x3 dilation of the changed cells, thin ray traces between sparse
+  // beams, is what keeps it from being smaller in a room this small.
+  EXPECT_LT(ratio.back(), 0.25) << "last checked/known";
+  std::sort(ratio.begin(), ratio.end());
+  EXPECT_LT(ratio[ratio.size() / 2], 0.4) << "median checked/known";
+}
+
+TEST(FrontierTracker, CellsInMatchesWindowedDetection) {
+  const auto w = room_with_door();
+  OccupancyMap map(map_config());
+  FrontierTracker tracker;
+  EXPECT_TRUE(tracker.cells_in(kBounds).empty());  // before any update
+  for (const auto& p : drive_path()) tracker.update(map, step(map, w, p));
+  const std::vector<Eigen::AlignedBox3d> windows{
+      kBounds,
+      {Eigen::Vector3d(5, -5, -1), Eigen::Vector3d(25, 12, 2)},    // clipped by the bounds
+      {Eigen::Vector3d(12.1, 0.4, 0.2), Eigen::Vector3d(17.3, 7.9, 1.6)},  // off cell boundaries
+      {Eigen::Vector3d(30, 30, 0), Eigen::Vector3d(40, 40, 2)}};  // outside the map
+  for (const auto& win : windows)
+    EXPECT_EQ(tracker.cells_in(win), FullFrontierDetector().detect(map, win)) << win.min().transpose();
+}
+
+TEST(FrontierTracker, FootprintChangesAreTracked) {
+  const auto w = room_with_door();
+  OccupancyMap map(map_config());
+  FrontierTracker tracker;
+  tracker.update(map, step(map, w, {4, 3.75, 0}));
+  const size_t before = tracker.cells().size();
+  // A footprint in unmapped space, reported by an empty insert: the body's
+  // free column borders unknown cells, so new frontiers appear there.
+  map.mark_footprint({-15, -15, 0}, kFootprintRadius, kBodyHeight);
+  const auto& changed = map.insert(Scan{});
+  ASSERT_FALSE(changed.empty());
+  tracker.update(map, changed);
+  EXPECT_EQ(tracker.cells(), full(map));
+  EXPECT_GT(tracker.cells().size(), before);
+  // The same footprint again changes nothing and costs nothing.
+  map.mark_footprint({-15, -15, 0}, kFootprintRadius, kBodyHeight);
+  tracker.update(map, map.insert(Scan{}));
+  EXPECT_EQ(tracker.last_checked(), 0u);
+  EXPECT_EQ(tracker.cells(), full(map));
+}
+
+TEST(FrontierTracker, DuplicateChangesAreEvaluatedOnce) {
+  const auto w = room_with_door();
+  OccupancyMap map(map_config());
+  FrontierTracker once, twice;
+  for (const auto& p : {Eigen::Vector3d(4, 3.75, 0), Eigen::Vector3d(8, 3.75, 0)}) {
+    std::vector<size_t> changed = step(map, w, p);
+    once.update(map, changed);
+    changed.insert(changed.end(), changed.begin(), changed.end());
+    twice.update(map, changed);
+    EXPECT_EQ(twice.last_checked(), once.last_checked());
+    EXPECT_EQ(twice.cells(), once.cells());
+  }
+}
+
+TEST(FrontierTracker, RefusesASecondMap) {
+  OccupancyMap a(map_config()), b(map_config());
+  FrontierTracker tracker;
+  tracker.update(a, {});
+  EXPECT_THROW(tracker.update(b, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace oto::planner

@@ -1,0 +1,98 @@
+// Selective frontier updating on real sensor data: the simulated VLP-16
+// scans of a scripted drive along the mini world's route, mapped as the
+// planner maps them. After every scan the tracker must equal the full
+// detector over the whole map. Timings (tracker update vs TARE's full
+// detection of a window around the robot) are recorded, not asserted.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "oto/planner/frontier.hpp"
+#include "oto/planner/frontier_tracker.hpp"
+#include "oto/sim/route_driver.hpp"
+#include "oto/sim/scenario.hpp"
+#include "planner_config.hpp"
+
+namespace oto {
+namespace {
+
+const std::filesystem::path kWorlds = std::filesystem::path(OTO_SOURCE_DIR) / "worlds";
+
+// Base poses every ~0.5 m along the route, heading along it, on the ground.
+std::vector<Pose2_5> route_poses(const sim::Scenario& scenario, const Path& route) {
+  std::vector<Pose2_5> poses;
+  const auto& w = route.waypoints_W;
+  for (size_t i = 1; i < w.size(); ++i) {
+    const Eigen::Vector3d d = w[i] - w[i - 1];
+    const int steps = std::max(1, static_cast<int>(std::ceil(d.head<2>().norm() / 0.5)));
+    for (int s = i == 1 ? 0 : 1; s <= steps; ++s) {
+      Pose2_5 p;
+      p.position_W = w[i - 1] + d * (static_cast<double>(s) / steps);
+      p.yaw_rad = std::atan2(d.y(), d.x());
+      const auto ground = scenario.terrain().ground_below(p.position_W.x(), p.position_W.y(),
+                                                          p.position_W.z() + 1.0, 3.0);
+      if (ground) p.position_W.z() = ground->z;
+      poses.push_back(p);
+    }
+  }
+  return poses;
+}
+
+template <class F>
+double time_ms(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+TEST(FrontierReplay, TrackerEqualsFullDetectorOnEveryScanOfTheMiniRoute) {
+  const sim::Scenario scenario(kWorlds / "mini.yaml", sim::RunConfig{});
+  // The map exactly as the planner configures it (ExplorationPlanner's constructor).
+  const planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
+  planner::OccupancyMap::Config mc = config.map;
+  mc.z_shift_m = planner::OccupancyMap::z_shift_for_ground(scenario.start().position_W.z(), mc.resolution_m);
+  planner::OccupancyMap map(mc);
+  planner::FrontierTracker tracker;
+  const auto poses = route_poses(scenario, sim::load_route_csv(kWorlds / "mini.route.csv"));
+  ASSERT_GT(poses.size(), 200u);
+
+  const double h = 0.5 * config.frontier_window_m;
+  const double sensor_h = scenario.lidar().config().sensor_height_m;
+  std::mt19937_64 rng(1);
+  std::vector<double> tracker_ms, full_ms, checked_ratio;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    const Eigen::Vector3d base = poses[k].position_W;
+    map.mark_footprint(base, config.traversability.footprint_radius_m, config.traversability.body_height_m);
+    const Scan scan = scenario.lidar().scan(scenario.caster(), base + Eigen::Vector3d(0, 0, sensor_h),
+                                            poses[k].yaw_rad, 0.2 * static_cast<double>(k), rng);
+    const std::vector<size_t>& changed = map.insert(scan);
+    tracker_ms.push_back(time_ms([&] { tracker.update(map, changed); }));
+    // TARE's cycle: every cell of the window around the robot.
+    const Eigen::AlignedBox3d window(base - Eigen::Vector3d(h, h, h), base + Eigen::Vector3d(h, h, h));
+    std::vector<size_t> in_window;
+    full_ms.push_back(time_ms([&] { in_window = planner::FullFrontierDetector().detect(map, window); }));
+    ASSERT_EQ(tracker.cells(), planner::FullFrontierDetector().detect(map, mc.bounds_W)) << "scan " << k;
+    ASSERT_EQ(tracker.cells_in(window), in_window) << "scan " << k;
+    checked_ratio.push_back(static_cast<double>(tracker.last_checked()) / map.num_known_cells());
+  }
+  EXPECT_FALSE(tracker.cells().empty());  // the route does not see everything
+  const double t = median(tracker_ms), f = median(full_ms);
+  RecordProperty("scans", std::to_string(poses.size()));
+  RecordProperty("median_tracker_update_ms", std::to_string(t));
+  RecordProperty("median_full_window_detect_ms", std::to_string(f));
+  RecordProperty("median_speedup", std::to_string(f / t));
+  RecordProperty("median_checked_over_known", std::to_string(median(checked_ratio)));
+  RecordProperty("grid_cells", std::to_string(map.grid().size()));
+}
+
+}  // namespace
+}  // namespace oto
