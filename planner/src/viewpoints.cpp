@@ -17,6 +17,8 @@ void ViewpointConfig::validate() const {
   if (!(vertical_fov_half_deg > 0.0 && vertical_fov_half_deg <= 90.0))
     throw std::invalid_argument("vertical_fov_half_deg: must be in (0, 90]");
   if (target_block_cells < 1) throw std::invalid_argument("target_block_cells: must be >= 1");
+  if (!(min_clearance_m >= 0.0 && min_clearance_m <= 2.5))
+    throw std::invalid_argument("min_clearance_m: must be in [0, 2.5]");
 }
 
 namespace {
@@ -77,6 +79,10 @@ LocalViewpoints build_viewpoints(const TraversabilityMap& trav, const SurfaceCov
       v.path_distance_m = *d;
       v.lattice_node = static_cast<int>(out.lattice.size());
       out.lattice.push_back({v.floor_cell, v.base_W, i, j});
+      // Every reachable point joins the graph; only those with room around
+      // them are places to drive to (a goal against a wall makes the path
+      // end hugging it, with no slack for the follower).
+      if (trav.clearance_m(*floor) < config.min_clearance_m) continue;
       candidates.push_back(std::move(v));
     }
   out.lattice_half = n;

@@ -46,12 +46,13 @@ void read_traversability(const Section& s, planner::TraversabilityMap::Config& c
 
 void read_viewpoints(const Section& s, planner::ViewpointConfig& c) {
   s.allow_only({"horizon_size_m", "lattice_resolution_m", "horizon_half_height_m", "min_range_m",
-                "target_block_cells"});
+                "target_block_cells", "min_clearance_m"});
   s.maybe("horizon_size_m", c.horizon_size_m);
   s.maybe("lattice_resolution_m", c.lattice_resolution_m);
   s.maybe("horizon_half_height_m", c.horizon_half_height_m);
   s.maybe("min_range_m", c.min_range_m);
   s.maybe("target_block_cells", c.target_block_cells);
+  s.maybe("min_clearance_m", c.min_clearance_m);
   validate_in(s, c);
 }
 

@@ -17,6 +17,7 @@ void expect_same_scene_parameters(const planner::ExplorationConfig& a, const pla
   EXPECT_EQ(a.map.resolution_m, b.map.resolution_m);
   EXPECT_EQ(a.viewpoints.horizon_size_m, b.viewpoints.horizon_size_m);
   EXPECT_EQ(a.viewpoints.lattice_resolution_m, b.viewpoints.lattice_resolution_m);
+  EXPECT_EQ(a.viewpoints.min_clearance_m, b.viewpoints.min_clearance_m);
   EXPECT_EQ(a.coverage.coverage_range_m, b.coverage.coverage_range_m);
   EXPECT_EQ(a.selection.tries, b.selection.tries);
   EXPECT_EQ(a.selection.min_gain, b.selection.min_gain);

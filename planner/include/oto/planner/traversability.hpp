@@ -27,7 +27,7 @@ class TraversabilityMap {
   struct Config {
     double body_height_m = 1.0;       // no occupied cells up to here above the floor
     double footprint_radius_m = 0.3;
-    double safety_margin_m = 0.1;     // hard clearance beyond the footprint
+    double safety_margin_m = 0.15;    // hard clearance beyond the footprint
     double comfort_margin_m = 0.45;   // beyond the footprint: closer than this costs extra
     double proximity_cost = 2.0;      // extra step cost (x distance) at the hard margin, 0 at comfort
     int max_step_cells = 1;

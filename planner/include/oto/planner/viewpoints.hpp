@@ -20,6 +20,7 @@ struct ViewpointConfig {
   double vertical_fov_half_deg = 15.0;
   double min_range_m = 0.5;
   int target_block_cells = 3;          // targets pooled into 0.9 m blocks at 0.3 m
+  double min_clearance_m = 0.6;        // viewpoints keep this far from obstacles (body 0.3 m + 0.3 m)
   void validate() const;
 };
 
