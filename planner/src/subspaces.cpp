@@ -57,7 +57,9 @@ void Subspaces::update_from_local(const LocalViewpoints& local, double inner_mar
     if (!inner.contains(probe) || cell_of(probe) != c) continue;
     judged[c] = 1;
     const Eigen::Vector3d d = (centre - robot_W).cwiseAbs();
-    const bool near = d.x() <= config_.cell_size_m && d.y() <= config_.cell_size_m && d.z() <= config_.cell_height_m;
+    // In the cell itself: from the next cell over, walls can hide its frontiers.
+    const bool near = d.x() <= 0.5 * config_.cell_size_m && d.y() <= 0.5 * config_.cell_size_m &&
+                      d.z() <= 0.5 * config_.cell_height_m;
     if (near) frontiers_when_judged_[c] = frontiers_now_[c];
     state_[c] = SubspaceState::kCovered;
     goal_[c].reset();
