@@ -26,6 +26,8 @@ add_library(oto_planner
   src/exploration_planner.cpp
   src/path_smoothing.cpp
   src/enclosed_region.cpp
+  src/viewpoint_evaluation.cpp
+  src/viewpoint_refinement.cpp
 )
 target_include_directories(oto_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(oto_planner SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})

@@ -24,6 +24,8 @@ oto_planner_test(test_visibility planner/test_visibility.cpp)
 oto_planner_test(test_viewpoint_graph planner/test_viewpoint_graph.cpp)
 oto_planner_test(test_path_smoothing planner/test_path_smoothing.cpp)
 oto_planner_test(test_enclosed_region planner/test_enclosed_region.cpp)
+oto_planner_test(test_viewpoint_evaluation planner/test_viewpoint_evaluation.cpp)
+oto_planner_test(test_viewpoint_refinement planner/test_viewpoint_refinement.cpp)
 
 oto_test(test_raycaster sim/test_raycaster.cpp)
 oto_test(test_lidar sim/test_lidar.cpp)

@@ -18,7 +18,27 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+// The map's occupied surface points in the box (the enclosed-region cloud).
+std::vector<Eigen::Vector3d> occupied_points_in(const OccupancyMap& map, const Eigen::AlignedBox3d& box_W) {
+  std::vector<Eigen::Vector3d> points;
+  const auto lo = map.local_W(box_W.min()), hi = map.local_W(box_W.max());
+  const auto& dims = map.grid().dims();
+  for (int64_t z = std::max<int64_t>(lo.z(), 0); z <= std::min<int64_t>(hi.z(), dims.z() - 1); ++z)
+    for (int64_t y = std::max<int64_t>(lo.y(), 0); y <= std::min<int64_t>(hi.y(), dims.y() - 1); ++y)
+      for (int64_t x = std::max<int64_t>(lo.x(), 0); x <= std::min<int64_t>(hi.x(), dims.x() - 1); ++x) {
+        const size_t i = map.grid().index_of_local(x, y, z);
+        if (map.state(i) == CellState::kOccupied) points.push_back(map.surface_W(i));
+      }
+  return points;
+}
+
 }  // namespace
+
+void OtoConfig::validate() const {
+  evaluation.validate();
+  enclosed.validate();
+  refine.validate();
+}
 
 void ExplorationConfig::validate() const {
   map.validate();
@@ -28,6 +48,7 @@ void ExplorationConfig::validate() const {
   selection.validate();
   subspaces.validate();
   atsp.validate();
+  oto.validate();
   if (!(frontier_window_m > 0.0)) throw std::invalid_argument("frontier_window_m: must be > 0");
   if (frontier_cluster_min_cells < 1) throw std::invalid_argument("frontier_cluster_min_cells: must be >= 1");
   if (local_tour_kicks < 1) throw std::invalid_argument("local_tour_kicks: must be >= 1");
@@ -52,29 +73,82 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
         a.max_kicks = config.local_tour_kicks;  // ten tours per cycle: keep each cheap
         return a;
       }()),
-      rng_(config.seed) {}
+      rng_(config.seed),
+      enclosed_detector_(config.oto.enclosed) {}
 
 void ExplorationPlanner::add_scan(const Scan& scan) {
   const Eigen::Vector3d base = scan.origin_W - Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m);
   map_.mark_footprint(base, config_.traversability.footprint_radius_m, config_.traversability.body_height_m);
-  map_.insert(scan);
+  const std::vector<size_t>& changed = map_.insert(scan);
+  if (config_.oto.selective_frontiers)
+    changed_since_plan_.insert(changed_since_plan_.end(), changed.begin(), changed.end());
   coverage_.update(scan);
 }
 
-void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W) {
-  // TARE's full detection: every cell of the window, every cycle. Frontiers
-  // outside the window keep their last status.
+void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, PlanResult& result) {
   const double h = 0.5 * config_.frontier_window_m;
   const Eigen::AlignedBox3d window(robot_W - Eigen::Vector3d(h, h, h), robot_W + Eigen::Vector3d(h, h, h));
-  const std::vector<size_t> inside = FullFrontierDetector().detect(map_, window);
-  std::vector<size_t> kept;
-  kept.reserve(frontiers_.size() + inside.size());
-  for (size_t f : frontiers_)
-    if (!window.contains(map_.center_W(f))) kept.push_back(f);
-  std::vector<size_t> merged;
-  merged.reserve(kept.size() + inside.size());
-  std::merge(kept.begin(), kept.end(), inside.begin(), inside.end(), std::back_inserter(merged));
-  frontiers_.swap(merged);
+  const auto t0 = Clock::now();
+  if (config_.oto.selective_frontiers) {
+    // OTO: only the cells changed since the last cycle (and their
+    // neighbours) are re-checked, anywhere in the map.
+    tracker_.update(map_, changed_since_plan_);
+    changed_since_plan_.clear();
+    frontiers_ = tracker_.cells();
+  } else {
+    // TARE's full detection: every cell of the window, every cycle. Frontiers
+    // outside the window keep their last status.
+    const std::vector<size_t> inside = FullFrontierDetector().detect(map_, window);
+    std::vector<size_t> kept;
+    kept.reserve(frontiers_.size() + inside.size());
+    for (size_t f : frontiers_)
+      if (!window.contains(map_.center_W(f))) kept.push_back(f);
+    std::vector<size_t> merged;
+    merged.reserve(kept.size() + inside.size());
+    std::merge(kept.begin(), kept.end(), inside.begin(), inside.end(), std::back_inserter(merged));
+    frontiers_.swap(merged);
+  }
+  result.times.frontier_update_ms = ms_since(t0);
+  if (!config_.measure_full_frontier) return;
+  const auto t1 = Clock::now();
+  const std::vector<size_t> full = FullFrontierDetector().detect(map_, window);
+  result.times.full_frontier_ms = ms_since(t1);
+  if (config_.oto.selective_frontiers) {
+    const std::vector<size_t> mine = tracker_.cells_in(window);
+    std::vector<size_t> diff;
+    std::set_symmetric_difference(full.begin(), full.end(), mine.begin(), mine.end(), std::back_inserter(diff));
+    result.frontier_mismatches = diff.size();
+  }
+}
+
+std::vector<ViewpointCosts> ExplorationPlanner::evaluate(const LocalViewpoints& local, const Pose2_5& robot,
+                                                         PlanResult& result) {
+  const EvaluationConfig& ev = config_.oto.evaluation;
+  std::vector<Eigen::Vector3d> positions;
+  for (const Viewpoint& v : local.viewpoints) positions.push_back(v.base_W);
+  std::vector<EnclosedRegion> active;
+  if (ev.enclosed_cost) {
+    const auto t0 = Clock::now();
+    const auto& ec = config_.oto.enclosed;
+    const Eigen::Vector3d& base = robot.position_W;
+    const Eigen::Vector3d half(0.5 * ec.box_size_xy_m, 0.5 * ec.box_size_xy_m, 0.0);
+    const Eigen::AlignedBox3d box(base - half, base + half + Eigen::Vector3d(0, 0, ec.box_height_m));
+    if (const auto region = enclosed_detector_.detect(occupied_points_in(map_, box), base)) {
+      enclosed_regions_.add(*region);
+      result.enclosed = true;
+    }
+    active = enclosed_regions_.update(positions, local.horizon_W);
+    result.active_regions = active.size();
+    result.times.enclosed_ms = ms_since(t0);
+  }
+  std::vector<ViewpointCosts> costs(local.viewpoints.size());
+  for (size_t i = 0; i < costs.size(); ++i) {
+    const Viewpoint& v = local.viewpoints[i];
+    if (ev.enclosed_cost) costs[i].c_r = sub_region_cost(v.base_W, active);
+    costs[i].c_l = v.path_distance_m;
+    if (ev.direction_cost) costs[i].c_d = direction_cost(robot.position_W, robot.yaw_rad, v.base_W);
+  }
+  return costs;
 }
 
 Path ExplorationPlanner::smooth(const std::vector<size_t>& cells) const {
@@ -129,7 +203,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   roadmap_.add_pose(base, trav_);
 
   auto t0 = Clock::now();
-  update_frontiers(base);
+  update_frontiers(base, result);
   const auto clusters = cluster_frontiers(map_, frontiers_, config_.frontier_cluster_min_cells);
   result.times.frontiers_ms = ms_since(t0);
   result.frontier_cells = frontiers_.size();
@@ -144,7 +218,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   t0 = Clock::now();
   const double reach = 1.5 * config_.viewpoints.horizon_size_m;
   const DistanceField robot_field(trav_, *robot_floor, reach);
-  const LocalViewpoints local = build_viewpoints(trav_, coverage_, frontiers_, robot_field, base, config_.viewpoints);
+  LocalViewpoints local = build_viewpoints(trav_, coverage_, frontiers_, robot_field, base, config_.viewpoints);
   result.viewpoint_candidates = local.num_candidates;
   result.target_blocks = local.targets.size();
   for (const auto& t : local.targets) result.target_weight += t.weight;
@@ -202,6 +276,16 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
 
   // Local tour, ending toward the global goal if there is one.
   t0 = Clock::now();
+  const OtoConfig& oto = config_.oto;
+  if (oto.refinement) {
+    const auto t1 = Clock::now();
+    result.refined_clusters =
+        refine_viewpoints(local, map_, robot_field, oto.refine, config_.viewpoints, coverage_.coverage_range_m())
+            .clusters;
+    result.times.refinement_ms = ms_since(t1);
+  }
+  const std::vector<ViewpointCosts> vp_costs =
+      oto.evaluation.any() ? evaluate(local, robot, result) : std::vector<ViewpointCosts>{};
   const ViewpointGraph graph(local, trav_);
   std::map<std::pair<size_t, size_t>, double> pair_cache;
   TourCosts costs;
@@ -225,8 +309,19 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     const Eigen::Vector3d g = trav_.base_W(*subspaces_.goal(*global_goal));
     costs.to_exit = [&, g](int i) { return (local.viewpoints[i].base_W - g).norm(); };
   }
-  const UtilityFn gain_only = [](const Viewpoint&, double marginal) { return marginal; };
-  const auto tour = select_local_tour(local, config_.selection, gain_only, costs, local_solver_, rng_);
+  UtilityFn utility = [](int, double marginal) { return marginal; };  // TARE: the gain
+  if (oto.refinement)
+    utility = [&](int v, double marginal) { return marginal * local.viewpoints[v].rank_scale; };
+  if (oto.evaluation.any()) {
+    // OTO: U = G exp(-c_total), G the (refined) gain; the tour starts where U is best.
+    utility = [&](int v, double marginal) {
+      return marginal * local.viewpoints[v].rank_scale * std::exp(-total_cost(oto.evaluation, vp_costs[v]));
+    };
+    costs.from_robot = [&](int v) {
+      return local.viewpoints[v].path_distance_m + first_leg_extra_m(oto.evaluation, vp_costs[v]);
+    };
+  }
+  const auto tour = select_local_tour(local, config_.selection, utility, costs, local_solver_, rng_);
   result.times.selection_ms = ms_since(t0);
 
   t0 = Clock::now();

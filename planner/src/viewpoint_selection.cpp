@@ -26,7 +26,7 @@ std::vector<int> greedy_cover(const LocalViewpoints& local, const SelectionConfi
       double marginal = 0.0;
       for (int t : local.viewpoints[v].targets)
         if (!covered[t]) marginal += local.targets[t].weight;
-      if (marginal >= config.min_gain) ranked.emplace_back(utility(local.viewpoints[v], marginal), v);
+      if (marginal >= config.min_gain) ranked.emplace_back(utility(v, marginal), v);
     }
     if (ranked.empty()) break;
     const int pool = randomize ? std::min<int>(config.random_pool, static_cast<int>(ranked.size())) : 1;
@@ -50,8 +50,9 @@ LocalTour order(const std::vector<int>& chosen, const LocalViewpoints& local, co
   p.n = k + 1 + (has_exit ? 1 : 0);
   p.cost.assign(static_cast<size_t>(p.n) * p.n, 0.0);
   for (int i = 0; i < k; ++i) {
-    p.at(0, i + 1) = local.viewpoints[chosen[i]].path_distance_m;
-    p.at(i + 1, 0) = local.viewpoints[chosen[i]].path_distance_m;
+    const double robot_leg = local.viewpoints[chosen[i]].path_distance_m;
+    p.at(0, i + 1) = costs.from_robot ? costs.from_robot(chosen[i]) : robot_leg;
+    p.at(i + 1, 0) = robot_leg;
     for (int j = 0; j < k; ++j)
       if (i != j) p.at(i + 1, j + 1) = costs.between(chosen[i], chosen[j]);
     if (has_exit) {

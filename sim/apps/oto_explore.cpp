@@ -3,8 +3,10 @@
 //   oto_explore --world worlds/maze.yaml --method route --seed 1 --out results/run
 //
 // Methods: `route`, a scripted drive along the world's route CSV (or --route
-// FILE); `tare`, the hierarchical exploration planner. Planner parameters come
-// from the scene defaults and the `planner:` sections of --config files.
+// FILE); `tare`, the hierarchical exploration planner; `oto`, the same planner
+// with OTO's contributions (each can be switched off in a config file's
+// `planner: oto:` section, for ablations). Planner parameters come from the
+// scene defaults and the `planner:` sections of --config files.
 
 #include <cstdio>
 #include <iostream>
@@ -38,12 +40,14 @@ struct Args {
   std::filesystem::path cache_dir = apps::default_cache_dir();
   bool render = true;
   std::filesystem::path save_map;
+  bool measure_full_frontier = false;
 };
 
 const char* kUsage =
     "usage: oto_explore --world FILE.yaml --out DIR [--method route] [--route FILE.csv]\n"
     "                   [--seed N] [--config FILE.yaml]... [--cache-dir DIR] [--no-render]\n"
-    "                   [--save-map FILE.bt]\n";
+    "                   [--save-map FILE.bt] [--measure-full-frontier]\n"
+    "methods: route, tare, oto\n";
 
 Args parse(int argc, char** argv) {
   Args a;
@@ -62,6 +66,7 @@ Args parse(int argc, char** argv) {
     else if (flag == "--cache-dir") a.cache_dir = value();
     else if (flag == "--no-render") a.render = false;
     else if (flag == "--save-map") a.save_map = value();
+    else if (flag == "--measure-full-frontier") a.measure_full_frontier = true;
     else if (flag == "--help" || flag == "-h") {
       std::cout << kUsage;
       std::exit(0);
@@ -69,8 +74,10 @@ Args parse(int argc, char** argv) {
   }
   if (a.world.empty()) throw apps::UsageError("--world is required");
   if (a.out.empty()) throw apps::UsageError("--out is required");
-  if (a.method != "route" && a.method != "tare")
-    throw apps::UsageError("--method: unknown method '" + a.method + "' (available: route, tare)");
+  if (a.method != "route" && a.method != "tare" && a.method != "oto")
+    throw apps::UsageError("--method: unknown method '" + a.method + "' (available: route, tare, oto)");
+  if (a.measure_full_frontier && a.method == "route")
+    throw apps::UsageError("--measure-full-frontier: needs a planner method (tare, oto)");
   return a;
 }
 
@@ -89,14 +96,17 @@ void render(const sim::Scenario& scenario, const sim::RunResult& result, const s
 std::string cycles_csv(const std::vector<apps::CycleRecord>& cycles) {
   std::string text = "t_s,mode,frontiers_ms,viewpoints_ms,selection_ms,global_ms,paths_ms,total_ms,"
                      "frontier_cells,candidates,selected,exploring_subspaces,target_blocks,target_weight,tour_gain,"
-                     "searches,search_expansions\n";
-  char line[256];
+                     "searches,search_expansions,frontier_update_ms,full_frontier_ms,enclosed_ms,refinement_ms,"
+                     "enclosed,active_regions,refined_clusters\n";
+  char line[384];
   for (const auto& c : cycles) {
-    std::snprintf(line, sizeof(line), "%.1f,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%zu,%zu,%zu,%zu,%zu,%.0f,%.0f,%zu,%zu\n", c.t_s,
-                  c.mode.c_str(), c.times.frontiers_ms, c.times.viewpoints_ms, c.times.selection_ms,
+    std::snprintf(line, sizeof(line),
+                  "%.1f,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%zu,%zu,%zu,%zu,%zu,%.0f,%.0f,%zu,%zu,%.3f,%.3f,%.3f,%.3f,%d,%zu,%zu\n",
+                  c.t_s, c.mode.c_str(), c.times.frontiers_ms, c.times.viewpoints_ms, c.times.selection_ms,
                   c.times.global_ms, c.times.paths_ms, c.times.total_ms, c.frontier_cells, c.candidates,
                   c.selected, c.exploring, c.targets, c.target_weight, c.tour_gain, c.searches,
-                  c.search_expansions);
+                  c.search_expansions, c.times.frontier_update_ms, c.times.full_frontier_ms, c.times.enclosed_ms,
+                  c.times.refinement_ms, c.enclosed ? 1 : 0, c.active_regions, c.refined_clusters);
     text += line;
   }
   return text;
@@ -123,7 +133,10 @@ int run(const Args& args) {
   }
 
   std::optional<planner::ExplorationConfig> planner_config;
-  if (args.method != "route") planner_config = apps::load_planner_config(scenario, args.configs, args.seed);
+  if (args.method != "route") {
+    planner_config = apps::load_planner_config(scenario, args.configs, args.seed, args.method);
+    planner_config->measure_full_frontier = args.measure_full_frontier;
+  }
 
   const sim::GroundTruth& gt = scenario.ground_truth(args.cache_dir);
   std::unique_ptr<sim::Driver> driver;
@@ -158,14 +171,33 @@ int run(const Args& args) {
     summary.add("regions", regions);
   }
   if (planner_driver) {
-    std::vector<double> total, frontier;
+    std::vector<double> total, frontier, update, full;
+    uint64_t mismatches = 0, enclosed = 0;
     for (const auto& c : planner_driver->cycles()) {
       total.push_back(c.times.total_ms);
       frontier.push_back(c.times.frontiers_ms);
+      update.push_back(c.times.frontier_update_ms);
+      if (c.times.full_frontier_ms >= 0) full.push_back(c.times.full_frontier_ms);
+      mismatches += c.frontier_mismatches;
+      enclosed += c.enclosed ? 1 : 0;
     }
     summary.add("planner_cycles", static_cast<uint64_t>(total.size()))
         .add("planner_ms", median_p95(total))
-        .add("frontier_ms", median_p95(frontier));
+        .add("frontier_ms", median_p95(frontier))
+        .add("frontier_update_ms", median_p95(update));
+    if (args.measure_full_frontier) {
+      summary.add("full_frontier_ms", median_p95(full));
+      if (planner_config->oto.selective_frontiers) summary.add("frontier_mismatch_cells", mismatches);
+    }
+    const auto& oto = planner_config->oto;
+    sim::JsonObject parts;
+    parts.add_bool("selective_frontiers", oto.selective_frontiers)
+        .add_bool("enclosed_cost", oto.evaluation.enclosed_cost)
+        .add_bool("path_cost", oto.evaluation.path_cost)
+        .add_bool("direction_cost", oto.evaluation.direction_cost)
+        .add_bool("refinement", oto.refinement);
+    summary.add("oto", parts);
+    if (oto.evaluation.enclosed_cost) summary.add("enclosed_cycles", enclosed);
     out.write_text("planner_cycles.csv", cycles_csv(planner_driver->cycles()));
   }
   out.write_text("summary.json", summary.str() + "\n");

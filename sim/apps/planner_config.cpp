@@ -78,9 +78,46 @@ void read_subspaces(const Section& s, planner::Subspaces::Config& c) {
   validate_in(s, c);
 }
 
+void read_enclosed(const Section& s, planner::EnclosedRegionDetector::Config& c) {
+  s.allow_only({"box_size_xy_m", "box_height_m", "ground_height_m", "sample_radius_m", "normal_neighbours",
+                "max_normal_tilt_deg", "quadrant_threshold", "min_occupied_quadrants", "ransac_distance_m"});
+  s.maybe("box_size_xy_m", c.box_size_xy_m);
+  s.maybe("box_height_m", c.box_height_m);
+  s.maybe("ground_height_m", c.ground_height_m);
+  s.maybe("sample_radius_m", c.sample_radius_m);
+  s.maybe("normal_neighbours", c.normal_neighbours);
+  s.maybe("max_normal_tilt_deg", c.max_normal_tilt_deg);
+  s.maybe("quadrant_threshold", c.quadrant_threshold);
+  s.maybe("min_occupied_quadrants", c.min_occupied_quadrants);
+  s.maybe("ransac_distance_m", c.ransac_distance_m);
+  validate_in(s, c);
+}
+
+void read_oto(const Section& s, planner::OtoConfig& c) {
+  s.allow_only({"selective_frontiers", "enclosed_cost", "path_cost", "direction_cost", "refinement", "w_r", "w_l",
+                "w_d", "refinement_radius_m", "enclosed"});
+  s.maybe("selective_frontiers", c.selective_frontiers);
+  s.maybe("enclosed_cost", c.evaluation.enclosed_cost);
+  s.maybe("path_cost", c.evaluation.path_cost);
+  s.maybe("direction_cost", c.evaluation.direction_cost);
+  s.maybe("refinement", c.refinement);
+  s.maybe("w_r", c.evaluation.w_r);
+  s.maybe("w_l", c.evaluation.w_l);
+  s.maybe("w_d", c.evaluation.w_d);
+  validate_in(s, c.evaluation);
+  s.maybe("refinement_radius_m", c.refine.radius_m);
+  try {
+    c.refine.validate();
+  } catch (const std::invalid_argument&) {
+    s.fail("refinement_radius_m", "must be > 0");
+  }
+  if (s.has("enclosed")) read_enclosed(s.section("enclosed"), c.enclosed);
+}
+
 void read_section(const Section& s, planner::ExplorationConfig& c) {
   s.allow_only({"map", "traversability", "viewpoints", "coverage", "selection", "subspaces", "frontier_window_m",
-                "frontier_cluster_min_cells", "local_tour_kicks"});
+                "frontier_cluster_min_cells", "local_tour_kicks", "oto"});
+  if (s.has("oto")) read_oto(s.section("oto"), c.oto);
   if (s.has("map")) read_map(s.section("map"), c.map);
   if (s.has("traversability")) read_traversability(s.section("traversability"), c.traversability);
   if (s.has("viewpoints")) read_viewpoints(s.section("viewpoints"), c.viewpoints);
@@ -116,18 +153,38 @@ planner::ExplorationConfig scene_defaults(bool multi_level) {
   return c;
 }
 
-void apply_planner_sections(const std::vector<std::filesystem::path>& files, planner::ExplorationConfig& c) {
+planner::OtoConfig oto_all_on() {
+  planner::OtoConfig o;  // parameters: paper Table I and §IV (the defaults)
+  o.selective_frontiers = true;
+  o.evaluation.enclosed_cost = o.evaluation.path_cost = o.evaluation.direction_cost = true;
+  o.refinement = true;
+  return o;
+}
+
+void apply_planner_sections(const std::vector<std::filesystem::path>& files, planner::ExplorationConfig& c,
+                            bool allow_oto) {
   for (const auto& file : files) {
     const Section root(sim::yaml::load_file(file), file.string(), "");
-    if (root.has("planner")) read_section(root.section("planner"), c);
+    if (!root.has("planner")) continue;
+    const Section planner = root.section("planner");
+    read_section(planner, c);
+    // TARE is the baseline as published: a file cannot switch OTO's parts on under it.
+    if (!allow_oto && c.oto.any()) {
+      const Section oto = planner.section("oto");
+      for (const char* key : {"selective_frontiers", "enclosed_cost", "path_cost", "direction_cost", "refinement"})
+        if (oto.has(key) && oto.boolean(key)) oto.fail(key, "OTO's contributions can only be switched on with --method oto");
+    }
   }
 }
 
 planner::ExplorationConfig load_planner_config(const sim::Scenario& scenario,
-                                               const std::vector<std::filesystem::path>& files, uint64_t seed) {
+                                               const std::vector<std::filesystem::path>& files, uint64_t seed,
+                                               const std::string& method) {
   const auto& spec = scenario.spec();
   planner::ExplorationConfig c = scene_defaults(spec.multi_level);
-  apply_planner_sections(files, c);
+  if (method == "oto") c.oto = oto_all_on();
+  else if (method != "tare") throw std::invalid_argument("load_planner_config: unknown method " + method);
+  apply_planner_sections(files, c, method == "oto");
   // What the run fixes, not the planner config: the world's extent, the
   // sensor and the vehicle body.
   const auto& body = scenario.config().vehicle.body;

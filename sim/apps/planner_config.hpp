@@ -16,14 +16,22 @@ namespace oto::apps {
 // configs/tare_garage.yaml write out).
 planner::ExplorationConfig scene_defaults(bool multi_level);
 
+// OTO with every contribution on, at the paper's parameters (Table I, §IV).
+planner::OtoConfig oto_all_on();
+
 // Applies the `planner:` sections of the files in order. Throws
 // sim::InputError naming the file and the key on unknown keys, wrong types
-// and out-of-range values.
-void apply_planner_sections(const std::vector<std::filesystem::path>& files, planner::ExplorationConfig& config);
+// and out-of-range values, and when allow_oto is false (method tare) and a
+// file switches on one of OTO's contributions.
+void apply_planner_sections(const std::vector<std::filesystem::path>& files, planner::ExplorationConfig& config,
+                            bool allow_oto = false);
 
-// Scene defaults, then the files, then what the run fixes. Throws sim::InputError naming the file and the key (planner.…) on unknown
-// keys, wrong types and out-of-range values.
+// Scene defaults (method "oto": with oto_all_on()), then the files (which may
+// switch OTO's parts off for ablations), then what the run fixes. Throws
+// sim::InputError naming the file and the key (planner.…) on unknown keys,
+// wrong types and out-of-range values.
 planner::ExplorationConfig load_planner_config(const sim::Scenario& scenario,
-                                               const std::vector<std::filesystem::path>& files, uint64_t seed);
+                                               const std::vector<std::filesystem::path>& files, uint64_t seed,
+                                               const std::string& method = "tare");
 
 }  // namespace oto::apps

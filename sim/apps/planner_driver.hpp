@@ -18,6 +18,9 @@ struct CycleRecord {
   double target_weight = 0, tour_gain = 0;
   size_t searches = 0, search_expansions = 0;
   std::string mode;
+  size_t frontier_mismatches = 0;
+  bool enclosed = false;
+  size_t active_regions = 0, refined_clusters = 0;
 };
 
 class PlannerDriver : public sim::Driver {
@@ -30,7 +33,8 @@ class PlannerDriver : public sim::Driver {
     const planner::PlanResult r = planner_.plan(in.vehicle.pose, in.t_s);
     cycles_.push_back({in.t_s, r.times, r.frontier_cells, r.viewpoint_candidates, r.selected_viewpoints,
                        r.exploring_subspaces, r.target_blocks, r.target_weight, r.tour_gain, r.searches,
-                       r.search_expansions, r.mode});
+                       r.search_expansions, r.mode, r.frontier_mismatches, r.enclosed, r.active_regions,
+                       r.refined_clusters});
     sim::DriverCommand cmd;
     if (r.status == planner::PlanStatus::kDone) cmd.status = sim::DriverStatus::kDone;
     else if (r.status == planner::PlanStatus::kStuck) cmd.status = sim::DriverStatus::kStuck;

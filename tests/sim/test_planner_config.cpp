@@ -54,11 +54,12 @@ class PlannerConfigErrors : public ::testing::Test {
     for (const auto& f : files_) std::filesystem::remove(f);
   }
   // The error the file raises, or "" if it loads.
-  std::string error_of(const std::string& text) {
+  std::string error_of(const std::string& text, bool allow_oto = false) {
     const auto path = write(text);
     planner::ExplorationConfig c = scene_defaults(false);
+    if (allow_oto) c.oto = oto_all_on();
     try {
-      apply_planner_sections({path}, c);
+      apply_planner_sections({path}, c, allow_oto);
     } catch (const sim::InputError& e) {
       EXPECT_EQ(e.file(), path.string());
       return e.key();
@@ -78,6 +79,52 @@ TEST_F(PlannerConfigErrors, NamesTheKey) {
   EXPECT_EQ(error_of("planner:\n  local_tour_kicks: 0\n"), "planner.local_tour_kicks");
   EXPECT_EQ(error_of("planner:\n  frontier_window_m: 80\n"), "");
   EXPECT_EQ(error_of("lidar:\n  max_range_m: 10\n"), "");  // other sections are not the planner's
+}
+
+TEST_F(PlannerConfigErrors, OtoSection) {
+  EXPECT_EQ(error_of("planner:\n  oto:\n    refinement: false\n", true), "");
+  EXPECT_EQ(error_of("planner:\n  oto:\n    w_l: 0\n", true), "planner.oto.w_l");
+  EXPECT_EQ(error_of("planner:\n  oto:\n    refinement_radius_m: -7\n", true), "planner.oto.refinement_radius_m");
+  EXPECT_EQ(error_of("planner:\n  oto:\n    enclosed:\n      quadrant_threshold: -1\n", true),
+            "planner.oto.enclosed.quadrant_threshold");
+  EXPECT_EQ(error_of("planner:\n  oto:\n    refinment: false\n", true), "planner.oto.refinment");
+  // TARE stays TARE: a file cannot switch OTO's parts on under it.
+  EXPECT_EQ(error_of("planner:\n  oto:\n    refinement: true\n", false), "planner.oto.refinement");
+  EXPECT_EQ(error_of("planner:\n  oto:\n    refinement: false\n", false), "");
+}
+
+// The paper's parameters (Table I, §IV) are OTO's defaults, and every
+// ablation file switches exactly what its name says.
+TEST(PlannerConfig, OtoDefaultsAndAblations) {
+  const planner::OtoConfig o = oto_all_on();
+  EXPECT_TRUE(o.selective_frontiers && o.refinement && o.evaluation.enclosed_cost && o.evaluation.path_cost &&
+              o.evaluation.direction_cost);
+  EXPECT_EQ(o.enclosed.sample_radius_m, 1.0);
+  EXPECT_EQ(o.enclosed.normal_neighbours, 50);
+  EXPECT_EQ(o.enclosed.quadrant_threshold, 4);
+  EXPECT_EQ(o.enclosed.max_normal_tilt_deg, 15.0);
+  EXPECT_EQ(o.refine.radius_m, 7.0);
+  EXPECT_EQ(o.evaluation.w_r, 0.3);
+  EXPECT_EQ(o.evaluation.w_l, 0.1);
+  EXPECT_EQ(o.evaluation.w_d, 0.2);
+  EXPECT_EQ(o.enclosed.box_size_xy_m, 20.0);
+  EXPECT_EQ(o.enclosed.box_height_m, 5.0);
+  auto flags = [](const planner::OtoConfig& c) {
+    return std::vector<bool>{c.selective_frontiers, c.evaluation.enclosed_cost, c.evaluation.path_cost,
+                             c.evaluation.direction_cost, c.refinement};
+  };
+  const std::vector<std::string> parts{"selective_frontiers", "enclosed_cost", "path_cost", "direction_cost",
+                                       "refinement"};
+  for (size_t k = 0; k < parts.size(); ++k) {
+    planner::ExplorationConfig no = scene_defaults(false), only = scene_defaults(false);
+    no.oto = only.oto = oto_all_on();
+    apply_planner_sections({kConfigs / "ablation" / ("no_" + parts[k] + ".yaml")}, no, true);
+    apply_planner_sections({kConfigs / "ablation" / ("only_" + parts[k] + ".yaml")}, only, true);
+    for (size_t q = 0; q < parts.size(); ++q) {
+      EXPECT_EQ(flags(no.oto)[q], q != k) << parts[k] << " / " << parts[q];
+      EXPECT_EQ(flags(only.oto)[q], q == k) << parts[k] << " / " << parts[q];
+    }
+  }
 }
 
 }  // namespace

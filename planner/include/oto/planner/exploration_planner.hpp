@@ -12,19 +12,34 @@
 #include <vector>
 
 #include "oto/planner/atsp.hpp"
+#include "oto/planner/enclosed_region.hpp"
 #include "oto/planner/frontier.hpp"
+#include "oto/planner/frontier_tracker.hpp"
 #include "oto/planner/graph_search.hpp"
 #include "oto/planner/occupancy_map.hpp"
 #include "oto/planner/roadmap.hpp"
 #include "oto/planner/subspaces.hpp"
 #include "oto/planner/surface_coverage.hpp"
 #include "oto/planner/traversability.hpp"
+#include "oto/planner/viewpoint_evaluation.hpp"
+#include "oto/planner/viewpoint_refinement.hpp"
 #include "oto/planner/viewpoint_selection.hpp"
 #include "oto/planner/viewpoints.hpp"
 #include "oto/types/pose.hpp"
 #include "oto/types/scan.hpp"
 
 namespace oto::planner {
+
+// OTO's contributions on top of TARE (paper §III); all off is TARE.
+struct OtoConfig {
+  bool selective_frontiers = false;  // §III-A: frontiers updated from the changed cells only
+  EvaluationConfig evaluation;       // §III-B: c_r (enclosed sub-regions), c_l, c_d
+  EnclosedRegionDetector::Config enclosed;  // Algorithm 1 (used when evaluation.enclosed_cost)
+  bool refinement = false;           // §III-C: Algorithm 2
+  RefinementConfig refine;
+  bool any() const { return selective_frontiers || evaluation.any() || refinement; }
+  void validate() const;
+};
 
 struct ExplorationConfig {
   OccupancyMap::Config map;
@@ -38,6 +53,10 @@ struct ExplorationConfig {
   double frontier_window_m = 60.0;    // full-map frontier detection window (TARE: rolling grid)
   int frontier_cluster_min_cells = 8;
   int local_tour_kicks = 150;         // ATSP effort per local tour (10 tours per cycle)
+  OtoConfig oto;
+  // Also run TARE's full window detector each cycle, only to time it (and,
+  // with selective updating, to count disagreements): it steers nothing.
+  bool measure_full_frontier = false;
   uint64_t seed = 1;
   void validate() const;
 };
@@ -46,6 +65,9 @@ enum class PlanStatus { kExploring, kDone, kStuck };
 
 struct StageTimes {
   double frontiers_ms = 0, viewpoints_ms = 0, selection_ms = 0, global_ms = 0, paths_ms = 0, total_ms = 0;
+  double frontier_update_ms = 0;  // the frontier set's update alone (selective or full), in frontiers_ms
+  double full_frontier_ms = -1;   // the full window detector, timed aside; -1: not measured
+  double enclosed_ms = 0, refinement_ms = 0;  // OTO stages, in selection_ms
 };
 
 struct PlanResult {
@@ -61,6 +83,10 @@ struct PlanResult {
   double target_weight = 0;    // uncovered surface + frontier cells in the horizon
   double tour_gain = 0;
   size_t searches = 0, search_expansions = 0;  // A* work this cycle
+  size_t frontier_mismatches = 0;  // measured: cells where the selective set and the full detector differ
+  bool enclosed = false;           // an enclosed sub-region was detected around the robot this cycle
+  size_t active_regions = 0;       // enclosed boxes steering c_r this cycle
+  size_t refined_clusters = 0;
   std::string mode;          // "local", "global", "done", "stuck"
 };
 
@@ -77,7 +103,9 @@ class ExplorationPlanner {
   const std::vector<size_t>& frontier_cells() const { return frontiers_; }
 
  private:
-  void update_frontiers(const Eigen::Vector3d& robot_W);
+  void update_frontiers(const Eigen::Vector3d& robot_W, PlanResult& result);
+  // OTO's evaluation: per-viewpoint costs (c_r from the enclosed boxes).
+  std::vector<ViewpointCosts> evaluate(const LocalViewpoints& local, const Pose2_5& robot, PlanResult& result);
   std::optional<Path> path_through(const std::vector<size_t>& floor_cells);
   Path smooth(const std::vector<size_t>& cells) const;
 
@@ -94,6 +122,10 @@ class ExplorationPlanner {
   static constexpr int kGiveUpCycles = 3;
   std::unordered_map<size_t, int> seen_from_robot_;  // target cell -> cycles seen from the robot
   std::vector<size_t> frontiers_;  // sorted grid indices
+  FrontierTracker tracker_;                // selective updating
+  std::vector<size_t> changed_since_plan_; // map changes the tracker has not seen
+  EnclosedRegionDetector enclosed_detector_;
+  EnclosedRegionMemory enclosed_regions_;
   std::optional<size_t> committed_goal_;  // floor cell of the viewpoint being driven to
   double commit_time_s_ = 0.0;
   std::optional<size_t> global_commit_;  // subspace being driven to in global mode

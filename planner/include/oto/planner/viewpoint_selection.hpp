@@ -22,8 +22,9 @@ struct SelectionConfig {
 };
 
 // Utility used to rank candidates: TARE ranks by raw gain; OTO re-weights it
-// (issue 4). Arguments: the viewpoint and its marginal gain.
-using UtilityFn = std::function<double(const Viewpoint&, double marginal_gain)>;
+// by its costs (viewpoint_evaluation.hpp). Arguments: the viewpoint's index
+// in LocalViewpoints::viewpoints and its marginal gain.
+using UtilityFn = std::function<double(int viewpoint, double marginal_gain)>;
 
 struct LocalTour {
   std::vector<int> viewpoints;  // indices into LocalViewpoints::viewpoints, in visiting order
@@ -31,12 +32,11 @@ struct LocalTour {
   double covered_gain = 0.0;
 };
 
-// dist(i, j): path distance between selected viewpoints i and j (indices into
-// the viewpoint list), robot_dist(i) from the robot, exit_dist(i) to the exit
-// point (nullptr: open tour).
+// Costs of the ATSP over the chosen viewpoints (indices into the viewpoint list).
 struct TourCosts {
-  std::function<double(int, int)> between;
-  std::function<double(int)> to_exit;  // empty: open tour
+  std::function<double(int, int)> between;  // path distance between two viewpoints
+  std::function<double(int)> to_exit;       // to the exit point; empty: open tour
+  std::function<double(int)> from_robot;    // first leg; empty: Viewpoint::path_distance_m
 };
 
 std::optional<LocalTour> select_local_tour(const LocalViewpoints& local, const SelectionConfig& config,

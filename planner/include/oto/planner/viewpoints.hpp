@@ -31,6 +31,8 @@ struct Viewpoint {
   std::vector<int> targets;     // indices into the target list
   double gain = 0;              // summed target weights
   int lattice_node = -1;        // index into LocalViewpoints::lattice
+  int members = 1;              // > 1: a refined centroid standing for this many viewpoints
+  double rank_scale = 1.0;      // refined: mean member gain / gain of the union of their targets
 };
 
 // A reachable lattice candidate, gain or not (the nodes of the viewpoint graph).

@@ -1,0 +1,4 @@
+# Ablation: OTO (--method oto) with direction_cost switched off.
+planner:
+  oto:
+    direction_cost: false

@@ -1,0 +1,4 @@
+# Ablation: OTO (--method oto) with refinement switched off.
+planner:
+  oto:
+    refinement: false

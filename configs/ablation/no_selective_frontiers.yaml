@@ -1,0 +1,4 @@
+# Ablation: OTO (--method oto) with selective_frontiers switched off.
+planner:
+  oto:
+    selective_frontiers: false
