@@ -57,10 +57,10 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/planner/tsp.cmake)
 oto_test(test_planner_config sim/test_planner_config.cpp)
 target_link_libraries(test_planner_config PRIVATE oto_app_config)
 
-add_executable(test_tare_mini scenario/test_tare_mini.cpp)
-target_link_libraries(test_tare_mini PRIVATE oto_app_config oto_sim oto_planner GTest::gtest_main oto_warnings)
-target_compile_definitions(test_tare_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_tare_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+add_executable(test_explore_mini scenario/test_explore_mini.cpp)
+target_link_libraries(test_explore_mini PRIVATE oto_app_config oto_sim oto_planner GTest::gtest_main oto_warnings)
+target_compile_definitions(test_explore_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_explore_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 
 # Selective frontier updating against the full detector.
 oto_planner_test(test_frontier_tracker planner/test_frontier_tracker.cpp)

@@ -35,6 +35,8 @@ std::vector<Eigen::Vector3d> occupied_points_in(const OccupancyMap& map, const E
 }  // namespace
 
 void OtoConfig::validate() const {
+  if (!(enclosed_redetect_m >= 0.0)) throw std::invalid_argument("enclosed_redetect_m: must be >= 0");
+  if (!(enclosed_redetect_s >= 0.0)) throw std::invalid_argument("enclosed_redetect_s: must be >= 0");
   evaluation.validate();
   enclosed.validate();
   refine.validate();
@@ -89,40 +91,44 @@ void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, PlanRe
   const double h = 0.5 * config_.frontier_window_m;
   const Eigen::AlignedBox3d window(robot_W - Eigen::Vector3d(h, h, h), robot_W + Eigen::Vector3d(h, h, h));
   const auto t0 = Clock::now();
+  std::vector<size_t> inside;
   if (config_.oto.selective_frontiers) {
     // OTO: only the cells changed since the last cycle (and their
-    // neighbours) are re-checked, anywhere in the map.
+    // neighbours) are re-checked; the window's frontiers are then read off
+    // the tracker's set, which equals the full detector's (tested, and
+    // counted in runs with measure_full_frontier).
     tracker_.update(map_, changed_since_plan_);
     changed_since_plan_.clear();
-    frontiers_ = tracker_.cells();
+    inside = tracker_.cells_in(window);
   } else {
-    // TARE's full detection: every cell of the window, every cycle. Frontiers
-    // outside the window keep their last status.
-    const std::vector<size_t> inside = FullFrontierDetector().detect(map_, window);
-    std::vector<size_t> kept;
-    kept.reserve(frontiers_.size() + inside.size());
-    for (size_t f : frontiers_)
-      if (!window.contains(map_.center_W(f))) kept.push_back(f);
-    std::vector<size_t> merged;
-    merged.reserve(kept.size() + inside.size());
-    std::merge(kept.begin(), kept.end(), inside.begin(), inside.end(), std::back_inserter(merged));
-    frontiers_.swap(merged);
+    // TARE's full detection: every cell of the window, every cycle.
+    inside = FullFrontierDetector().detect(map_, window);
   }
+  // Both: frontiers outside the window keep their last status, so the rest
+  // of the planner sees the same set either way (the subspaces judge cells
+  // against frontier counts taken while the robot was in them).
+  std::vector<size_t> kept;
+  kept.reserve(frontiers_.size() + inside.size());
+  for (size_t f : frontiers_)
+    if (!window.contains(map_.center_W(f))) kept.push_back(f);
+  std::vector<size_t> merged;
+  merged.reserve(kept.size() + inside.size());
+  std::merge(kept.begin(), kept.end(), inside.begin(), inside.end(), std::back_inserter(merged));
+  frontiers_.swap(merged);
   result.times.frontier_update_ms = ms_since(t0);
   if (!config_.measure_full_frontier) return;
   const auto t1 = Clock::now();
   const std::vector<size_t> full = FullFrontierDetector().detect(map_, window);
   result.times.full_frontier_ms = ms_since(t1);
   if (config_.oto.selective_frontiers) {
-    const std::vector<size_t> mine = tracker_.cells_in(window);
     std::vector<size_t> diff;
-    std::set_symmetric_difference(full.begin(), full.end(), mine.begin(), mine.end(), std::back_inserter(diff));
+    std::set_symmetric_difference(full.begin(), full.end(), inside.begin(), inside.end(), std::back_inserter(diff));
     result.frontier_mismatches = diff.size();
   }
 }
 
 std::vector<ViewpointCosts> ExplorationPlanner::evaluate(const LocalViewpoints& local, const Pose2_5& robot,
-                                                         PlanResult& result) {
+                                                         double t_s, PlanResult& result) {
   const EvaluationConfig& ev = config_.oto.evaluation;
   std::vector<Eigen::Vector3d> positions;
   for (const Viewpoint& v : local.viewpoints) positions.push_back(v.base_W);
@@ -133,9 +139,15 @@ std::vector<ViewpointCosts> ExplorationPlanner::evaluate(const LocalViewpoints& 
     const Eigen::Vector3d& base = robot.position_W;
     const Eigen::Vector3d half(0.5 * ec.box_size_xy_m, 0.5 * ec.box_size_xy_m, 0.0);
     const Eigen::AlignedBox3d box(base - half, base + half + Eigen::Vector3d(0, 0, ec.box_height_m));
-    if (const auto region = enclosed_detector_.detect(occupied_points_in(map_, box), base)) {
-      enclosed_regions_.add(*region);
-      result.enclosed = true;
+    const bool due = !last_detection_W_ || (base - *last_detection_W_).norm() >= config_.oto.enclosed_redetect_m ||
+                     t_s - last_detection_s_ >= config_.oto.enclosed_redetect_s;
+    if (due) {
+      last_detection_W_ = base;
+      last_detection_s_ = t_s;
+      if (const auto region = enclosed_detector_.detect(occupied_points_in(map_, box), base)) {
+        enclosed_regions_.add(*region);
+        result.enclosed = true;
+      }
     }
     active = enclosed_regions_.update(positions, local.horizon_W);
     result.active_regions = active.size();
@@ -285,7 +297,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     result.times.refinement_ms = ms_since(t1);
   }
   const std::vector<ViewpointCosts> vp_costs =
-      oto.evaluation.any() ? evaluate(local, robot, result) : std::vector<ViewpointCosts>{};
+      oto.evaluation.any() ? evaluate(local, robot, t_s, result) : std::vector<ViewpointCosts>{};
   const ViewpointGraph graph(local, trav_);
   std::map<std::pair<size_t, size_t>, double> pair_cache;
   TourCosts costs;

@@ -95,7 +95,7 @@ void read_enclosed(const Section& s, planner::EnclosedRegionDetector::Config& c)
 
 void read_oto(const Section& s, planner::OtoConfig& c) {
   s.allow_only({"selective_frontiers", "enclosed_cost", "path_cost", "direction_cost", "refinement", "w_r", "w_l",
-                "w_d", "refinement_radius_m", "enclosed"});
+                "w_d", "refinement_radius_m", "enclosed_redetect_m", "enclosed_redetect_s", "enclosed"});
   s.maybe("selective_frontiers", c.selective_frontiers);
   s.maybe("enclosed_cost", c.evaluation.enclosed_cost);
   s.maybe("path_cost", c.evaluation.path_cost);
@@ -111,7 +111,10 @@ void read_oto(const Section& s, planner::OtoConfig& c) {
   } catch (const std::invalid_argument&) {
     s.fail("refinement_radius_m", "must be > 0");
   }
+  s.maybe("enclosed_redetect_m", c.enclosed_redetect_m);
+  s.maybe("enclosed_redetect_s", c.enclosed_redetect_s);
   if (s.has("enclosed")) read_enclosed(s.section("enclosed"), c.enclosed);
+  validate_in(s, c);
 }
 
 void read_section(const Section& s, planner::ExplorationConfig& c) {

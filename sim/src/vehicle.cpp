@@ -247,7 +247,14 @@ StepOutcome Vehicle::move(double ds) {
   const PlacementResult placed = terrain_.place(x, y, state_.pose.position_W.z());
   if (placed.status != Placement::kOk) {
     ++refused_steps_;
-    if (!last_step_refused_ && placed.status == Placement::kCollision) ++collision_events_;
+    if (placed.status == Placement::kCollision) {
+      // One contact is one event: rubbing along a wall while turning gives
+      // refused steps between successful ones; the contact ends only once
+      // the vehicle has got clear of where it touched.
+      if (!in_contact_) ++collision_events_;
+      in_contact_ = true;
+      contact_W_ = state_.pose.position_W;
+    }
     last_step_refused_ = true;
     last_refusal_ = placed.status;
     state_.speed_mps = 0.0;
@@ -255,6 +262,7 @@ StepOutcome Vehicle::move(double ds) {
   }
   last_step_refused_ = false;
   state_.pose.position_W = Eigen::Vector3d(x, y, placed.ground_z);
+  if (in_contact_ && (state_.pose.position_W - contact_W_).norm() >= kContactSeparation_m) in_contact_ = false;
   return StepOutcome::kMoved;
 }
 

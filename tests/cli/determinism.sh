@@ -29,4 +29,16 @@ cmp "$T/p1/trajectory.csv" "$T/p2/trajectory.csv" || { echo "FAIL: tare trajecto
 diff <(cut -d, -f1-4 "$T/p1/metrics.csv") <(cut -d, -f1-4 "$T/p2/metrics.csv") > /dev/null || { echo "FAIL: tare metrics differ"; exit 1; }
 diff <(grep -vE '"wall_time_s"|"median"|"p95"' "$T/p1/summary.json") <(grep -vE '"wall_time_s"|"median"|"p95"' "$T/p2/summary.json") \
   || { echo "FAIL: tare summary differs"; exit 1; }
-echo "identical: metrics.csv (minus planner_ms) trajectory.csv trajectory.png summary.json (minus wall_time_s)"
+# OTO with all parts on: deterministic too.
+"$BIN" --world "$SRC/worlds/mini.yaml" --method oto --seed 3 --out "$T/o1" --cache-dir "$T/cache" --no-render > /dev/null
+"$BIN" --world "$SRC/worlds/mini.yaml" --method oto --seed 3 --out "$T/o2" --cache-dir "$T/cache" --no-render > /dev/null
+cmp "$T/o1/trajectory.csv" "$T/o2/trajectory.csv" || { echo "FAIL: oto trajectory differs between identical runs"; exit 1; }
+diff <(grep -vE '"wall_time_s"|"median"|"p95"' "$T/o1/summary.json") <(grep -vE '"wall_time_s"|"median"|"p95"' "$T/o2/summary.json") \
+  || { echo "FAIL: oto summary differs"; exit 1; }
+# Selective frontier updating changes how the frontier set is computed, not
+# what it is: alone, it drives exactly TARE's trajectory.
+"$BIN" --world "$SRC/worlds/mini.yaml" --method oto --config "$SRC/configs/ablation/only_selective_frontiers.yaml" \
+  --seed 3 --out "$T/s1" --cache-dir "$T/cache" --no-render > /dev/null
+cmp "$T/p1/trajectory.csv" "$T/s1/trajectory.csv" \
+  || { echo "FAIL: oto with only selective frontiers does not drive tare's trajectory"; exit 1; }
+echo "identical: metrics.csv (minus planner_ms) trajectory.csv trajectory.png summary.json (minus wall_time_s); oto deterministic; selective frontiers alone = tare"

@@ -109,6 +109,32 @@ TEST(PlannerConfig, OtoDefaultsAndAblations) {
   EXPECT_EQ(o.evaluation.w_d, 0.2);
   EXPECT_EQ(o.enclosed.box_size_xy_m, 20.0);
   EXPECT_EQ(o.enclosed.box_height_m, 5.0);
+  // configs/oto.yaml writes them out: applied over values changed away, it restores every one.
+  planner::ExplorationConfig written = scene_defaults(false);
+  written.oto.evaluation.w_r = written.oto.evaluation.w_l = written.oto.evaluation.w_d = 1.0;
+  written.oto.refine.radius_m = written.oto.enclosed.sample_radius_m = 2.0;
+  written.oto.enclosed.box_size_xy_m = written.oto.enclosed.box_height_m = 9.0;
+  written.oto.enclosed.normal_neighbours = written.oto.enclosed.quadrant_threshold = 9;
+  written.oto.enclosed.max_normal_tilt_deg = 30.0;
+  written.oto.enclosed.min_occupied_quadrants = 4;
+  written.oto.enclosed_redetect_m = written.oto.enclosed_redetect_s = 0.0;
+  apply_planner_sections({kConfigs / "oto.yaml"}, written, true);
+  const planner::OtoConfig& w = written.oto;
+  EXPECT_TRUE(w.selective_frontiers && w.refinement && w.evaluation.enclosed_cost && w.evaluation.path_cost &&
+              w.evaluation.direction_cost);
+  EXPECT_EQ(w.evaluation.w_r, o.evaluation.w_r);
+  EXPECT_EQ(w.evaluation.w_l, o.evaluation.w_l);
+  EXPECT_EQ(w.evaluation.w_d, o.evaluation.w_d);
+  EXPECT_EQ(w.refine.radius_m, o.refine.radius_m);
+  EXPECT_EQ(w.enclosed.sample_radius_m, o.enclosed.sample_radius_m);
+  EXPECT_EQ(w.enclosed.box_size_xy_m, o.enclosed.box_size_xy_m);
+  EXPECT_EQ(w.enclosed.box_height_m, o.enclosed.box_height_m);
+  EXPECT_EQ(w.enclosed.normal_neighbours, o.enclosed.normal_neighbours);
+  EXPECT_EQ(w.enclosed.quadrant_threshold, o.enclosed.quadrant_threshold);
+  EXPECT_EQ(w.enclosed.max_normal_tilt_deg, o.enclosed.max_normal_tilt_deg);
+  EXPECT_EQ(w.enclosed.min_occupied_quadrants, o.enclosed.min_occupied_quadrants);
+  EXPECT_EQ(w.enclosed_redetect_m, o.enclosed_redetect_m);
+  EXPECT_EQ(w.enclosed_redetect_s, o.enclosed_redetect_s);
   auto flags = [](const planner::OtoConfig& c) {
     return std::vector<bool>{c.selective_frontiers, c.evaluation.enclosed_cost, c.evaluation.path_cost,
                              c.evaluation.direction_cost, c.refinement};

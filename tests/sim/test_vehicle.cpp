@@ -103,6 +103,31 @@ TEST(Vehicle, RefusesAndCountsACollision) {
   EXPECT_EQ(v.last_refusal(), Placement::kCollision);
 }
 
+// Backing off a little (less than a vehicle length) and pushing again is the
+// same contact; driving clear
+// of the wall and hitting it again is a second one.
+TEST(Vehicle, OneContactIsOneCollisionEvent) {
+  TriangleMesh m = open_floor();
+  testing::add_box(m, {5, -5, 0}, {5.2f, 5, 2});
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  auto drive = [&](const Eigen::Vector3d& goal, int steps) {
+    v.set_path(path_of({goal}));
+    for (int i = 0; i < steps && v.has_path(); ++i) v.step(kDt);
+  };
+  drive({10, 0, 0}, 300);
+  EXPECT_EQ(v.collision_events(), 1);
+  drive({4.1, 0, 0}, 600);  // back off about 0.35 m (the goal counts as reached 0.25 m short)
+  EXPECT_LT(v.state().pose.position_W.x(), 4.5);
+  drive({10, 0, 0}, 600);
+  EXPECT_EQ(v.collision_events(), 1);
+  drive({2, 0, 0}, 2000);   // well clear
+  EXPECT_LT(v.state().pose.position_W.x(), 2.3);
+  drive({10, 0, 0}, 2000);
+  EXPECT_EQ(v.collision_events(), 2);
+}
+
 TEST(Vehicle, RefusesToDriveOffALedge) {
   TriangleMesh m;
   testing::add_quad(m, {-10, -10, 2}, {5, -10, 2}, {5, 10, 2}, {-10, 10, 2});  // deck edge at x=5

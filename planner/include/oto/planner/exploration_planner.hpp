@@ -35,6 +35,11 @@ struct OtoConfig {
   bool selective_frontiers = false;  // §III-A: frontiers updated from the changed cells only
   EvaluationConfig evaluation;       // §III-B: c_r (enclosed sub-regions), c_l, c_d
   EnclosedRegionDetector::Config enclosed;  // Algorithm 1 (used when evaluation.enclosed_cost)
+  // Algorithm 1 is re-run once the robot is this far from where it last ran
+  // (or after enclosed_redetect_s): the walls around a robot standing still
+  // do not change, and each run costs milliseconds.
+  double enclosed_redetect_m = 1.0;
+  double enclosed_redetect_s = 5.0;
   bool refinement = false;           // §III-C: Algorithm 2
   RefinementConfig refine;
   bool any() const { return selective_frontiers || evaluation.any() || refinement; }
@@ -105,7 +110,8 @@ class ExplorationPlanner {
  private:
   void update_frontiers(const Eigen::Vector3d& robot_W, PlanResult& result);
   // OTO's evaluation: per-viewpoint costs (c_r from the enclosed boxes).
-  std::vector<ViewpointCosts> evaluate(const LocalViewpoints& local, const Pose2_5& robot, PlanResult& result);
+  std::vector<ViewpointCosts> evaluate(const LocalViewpoints& local, const Pose2_5& robot, double t_s,
+                                       PlanResult& result);
   std::optional<Path> path_through(const std::vector<size_t>& floor_cells);
   Path smooth(const std::vector<size_t>& cells) const;
 
@@ -126,6 +132,8 @@ class ExplorationPlanner {
   std::vector<size_t> changed_since_plan_; // map changes the tracker has not seen
   EnclosedRegionDetector enclosed_detector_;
   EnclosedRegionMemory enclosed_regions_;
+  std::optional<Eigen::Vector3d> last_detection_W_;
+  double last_detection_s_ = 0.0;
   std::optional<size_t> committed_goal_;  // floor cell of the viewpoint being driven to
   double commit_time_s_ = 0.0;
   std::optional<size_t> global_commit_;  // subspace being driven to in global mode

@@ -52,8 +52,9 @@ class Vehicle {
   StepOutcome step(double dt_s);
 
   // Refused steps (would collide / no ground / step too large / too steep),
-  // and collision events (a refused step because the body would touch the
-  // mesh, right after a step that was not refused).
+  // and collision events: contacts with the mesh (a refused step because the
+  // body would touch it); refused steps before the vehicle has been
+  // kContactSeparation_m away from where it last touched are the same contact.
   int refused_steps() const { return refused_steps_; }
   int collision_events() const { return collision_events_; }
   Placement last_refusal() const { return last_refusal_; }
@@ -85,6 +86,9 @@ class Vehicle {
   std::optional<Track> pending_;  // next path, taken once slow enough
   int refused_steps_ = 0;
   int collision_events_ = 0;
+  static constexpr double kContactSeparation_m = 1.0;  // about a vehicle length
+  bool in_contact_ = false;
+  Eigen::Vector3d contact_W_{0, 0, 0};  // base position at the last refused-collision step
   bool last_step_refused_ = false;
   Placement last_refusal_ = Placement::kOk;
 };

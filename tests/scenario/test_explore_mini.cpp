@@ -1,0 +1,62 @@
+// Closed loop on the mini world: the TARE-style planner and OTO explore it to
+// completion, judged by the simulator's ground truth.
+
+#include <gtest/gtest.h>
+
+#include "oto/sim/scenario.hpp"
+#include "planner_config.hpp"
+#include "planner_driver.hpp"
+
+namespace oto {
+namespace {
+
+TEST(TareMini, ExploresToCompletionWithoutCollisions) {
+  sim::Scenario scenario(std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml", sim::RunConfig{});
+  scenario.ground_truth({});
+  // The parameters oto_explore would use on this world.
+  const planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
+  apps::PlannerDriver driver(config, scenario.start());
+  const sim::RunResult r = sim::run_simulation(scenario.sim_world(), scenario.config().vehicle,
+                                               scenario.config().sim, driver, 1);
+  EXPECT_EQ(r.status, sim::RunStatus::kComplete);
+  EXPECT_GE(r.coverage, 0.95);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_LT(r.exploration_time_s, 600.0);
+  RecordProperty("distance_m", std::to_string(r.distance_m));
+  RecordProperty("exploration_time_s", std::to_string(r.exploration_time_s));
+  RecordProperty("coverage", std::to_string(r.coverage));
+  // The planner never saw the mesh: its map is built from scans alone, and
+  // it declared completion with the simulator agreeing on coverage.
+  EXPECT_GT(driver.planner().map().num_known_cells(), 10000u);
+}
+
+// OTO with every part on; its selective frontier set is compared with the
+// full window detector in every cycle of the run.
+TEST(OtoMini, ExploresToCompletionAndSelectiveFrontiersMatchTheFullDetector) {
+  sim::Scenario scenario(std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml", sim::RunConfig{});
+  scenario.ground_truth({});
+  planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1, "oto");
+  config.measure_full_frontier = true;
+  ASSERT_TRUE(config.oto.selective_frontiers && config.oto.refinement && config.oto.evaluation.enclosed_cost);
+  apps::PlannerDriver driver(config, scenario.start());
+  const sim::RunResult r = sim::run_simulation(scenario.sim_world(), scenario.config().vehicle,
+                                               scenario.config().sim, driver, 1);
+  EXPECT_EQ(r.status, sim::RunStatus::kComplete);
+  EXPECT_GE(r.coverage, 0.95);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_LT(r.exploration_time_s, 600.0);
+  size_t mismatches = 0, measured = 0, refined = 0;
+  for (const auto& c : driver.cycles()) {
+    mismatches += c.frontier_mismatches;
+    measured += c.times.full_frontier_ms >= 0 ? 1 : 0;
+    refined += c.refined_clusters;
+  }
+  EXPECT_EQ(mismatches, 0u);
+  EXPECT_EQ(measured, driver.cycles().size());
+  EXPECT_GT(refined, 0u);  // refinement did something on this world
+  RecordProperty("distance_m", std::to_string(r.distance_m));
+  RecordProperty("exploration_time_s", std::to_string(r.exploration_time_s));
+}
+
+}  // namespace
+}  // namespace oto
