@@ -104,6 +104,9 @@ void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, PlanRe
     // TARE's full detection: every cell of the window, every cycle.
     inside = FullFrontierDetector().detect(map_, window);
   }
+  // The detection proper (what OTO speeds up); the bookkeeping below is the
+  // same for both methods.
+  result.times.frontier_update_ms = ms_since(t0);
   // Both: frontiers outside the window keep their last status, so the rest
   // of the planner sees the same set either way (the subspaces judge cells
   // against frontier counts taken while the robot was in them).
@@ -115,7 +118,6 @@ void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, PlanRe
   merged.reserve(kept.size() + inside.size());
   std::merge(kept.begin(), kept.end(), inside.begin(), inside.end(), std::back_inserter(merged));
   frontiers_.swap(merged);
-  result.times.frontier_update_ms = ms_since(t0);
   if (!config_.measure_full_frontier) return;
   const auto t1 = Clock::now();
   const std::vector<size_t> full = FullFrontierDetector().detect(map_, window);

@@ -70,7 +70,7 @@ enum class PlanStatus { kExploring, kDone, kStuck };
 
 struct StageTimes {
   double frontiers_ms = 0, viewpoints_ms = 0, selection_ms = 0, global_ms = 0, paths_ms = 0, total_ms = 0;
-  double frontier_update_ms = 0;  // the frontier set's update alone (selective or full), in frontiers_ms
+  double frontier_update_ms = 0;  // detecting the window's frontiers (selective or full), in frontiers_ms
   double full_frontier_ms = -1;   // the full window detector, timed aside; -1: not measured
   double enclosed_ms = 0, refinement_ms = 0;  // OTO stages, in selection_ms
 };

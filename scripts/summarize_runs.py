@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+"""Tables from a run series (scripts/run_series.sh): per world and variant,
+time and distance mean/min/max, coverage, collisions, status counts and
+planning medians; then each variant's distance and time relative to a
+reference variant (default tare).
+  scripts/summarize_runs.py OUT [--reference tare]"""
+import json
+import pathlib
+import statistics
+import sys
+
+
+def load(out):
+    runs = {}
+    for f in sorted(pathlib.Path(out).glob("*/*/seed-*/summary.json")):
+        world, variant = f.parts[-4], f.parts[-3]
+        runs.setdefault(world, {}).setdefault(variant, []).append(json.loads(f.read_text()))
+    return runs
+
+
+def fmt(v, d=0):
+    return f"{v:.{d}f}"
+
+
+def main():
+    args = sys.argv[1:]
+    if not args:
+        sys.exit(__doc__)
+    ref = "tare"
+    if "--reference" in args:
+        i = args.index("--reference")
+        ref = args[i + 1]
+        del args[i:i + 2]
+    runs = load(args[0])
+    print("| world | variant | n | time s mean (min–max) | distance m mean (min–max) | coverage min | collisions | status | planner ms median | frontier update ms median | full detector ms median |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for world, variants in runs.items():
+        for variant, rs in sorted(variants.items()):
+            t = [r["exploration_time_s"] for r in rs]
+            d = [r["distance_m"] for r in rs]
+            status = {}
+            for r in rs:
+                status[r["status"]] = status.get(r["status"], 0) + 1
+            full = [r["full_frontier_ms"]["median"] for r in rs if "full_frontier_ms" in r]
+            print(f"| {world} | {variant} | {len(rs)} | {fmt(statistics.mean(t))} ({fmt(min(t))}–{fmt(max(t))}) | "
+                  f"{fmt(statistics.mean(d))} ({fmt(min(d))}–{fmt(max(d))}) | {min(r['coverage'] for r in rs):.3f} | "
+                  f"{sum(r['collisions'] for r in rs)} | {' '.join(f'{k} {v}' for k, v in sorted(status.items()))} | "
+                  f"{fmt(statistics.median(r['planner_ms']['median'] for r in rs), 1)} | "
+                  f"{fmt(statistics.median(r.get('frontier_update_ms', r['frontier_ms'])['median'] for r in rs), 3)} | "
+                  f"{fmt(statistics.median(full), 3) if full else '–'} |")
+    print()
+    print(f"Relative to {ref}, over the seeds both have (mean of per-seed ratios):")
+    print()
+    print("| world | variant | seeds | distance ratio | time ratio |")
+    print("|---|---|---|---|---|")
+    for world, variants in runs.items():
+        if ref not in variants:
+            continue
+        base = {r["seed"]: r for r in variants[ref]}
+        for variant, rs in sorted(variants.items()):
+            if variant == ref:
+                continue
+            pairs = [(r, base[r["seed"]]) for r in rs if r["seed"] in base]
+            if not pairs:
+                continue
+            dr = statistics.mean(a["distance_m"] / b["distance_m"] for a, b in pairs)
+            tr = statistics.mean(a["exploration_time_s"] / b["exploration_time_s"] for a, b in pairs)
+            print(f"| {world} | {variant} | {len(pairs)} | {dr:.3f} | {tr:.3f} |")
+
+
+if __name__ == "__main__":
+    main()
