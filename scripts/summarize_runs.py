@@ -42,17 +42,19 @@ def main():
             for r in rs:
                 status[r["status"]] = status.get(r["status"], 0) + 1
             full = [r["full_frontier_ms"]["median"] for r in rs if "full_frontier_ms" in r]
+            upd = [r["frontier_update_ms"]["median"] for r in rs if "frontier_update_ms" in r]
             print(f"| {world} | {variant} | {len(rs)} | {fmt(statistics.mean(t))} ({fmt(min(t))}–{fmt(max(t))}) | "
                   f"{fmt(statistics.mean(d))} ({fmt(min(d))}–{fmt(max(d))}) | {min(r['coverage'] for r in rs):.3f} | "
                   f"{sum(r['collisions'] for r in rs)} | {' '.join(f'{k} {v}' for k, v in sorted(status.items()))} | "
                   f"{fmt(statistics.median(r['planner_ms']['median'] for r in rs), 1)} | "
-                  f"{fmt(statistics.median(r.get('frontier_update_ms', r['frontier_ms'])['median'] for r in rs), 3)} | "
+                  f"{fmt(statistics.median(upd), 3) if upd else '–'} | "
                   f"{fmt(statistics.median(full), 3) if full else '–'} |")
     print()
-    print(f"Relative to {ref}, over the seeds both have (mean of per-seed ratios):")
+    print(f"Relative to {ref}, over the seeds both ran to status complete with coverage >= 0.95")
+    print("(mean of per-seed ratios; runs that missed are counted, not compared):")
     print()
-    print("| world | variant | seeds | distance ratio | time ratio |")
-    print("|---|---|---|---|---|")
+    print("| world | variant | seeds compared | distance ratio | time ratio | missed (seed: status, coverage) |")
+    print("|---|---|---|---|---|---|")
     for world, variants in runs.items():
         if ref not in variants:
             continue
@@ -60,12 +62,15 @@ def main():
         for variant, rs in sorted(variants.items()):
             if variant == ref:
                 continue
-            pairs = [(r, base[r["seed"]]) for r in rs if r["seed"] in base]
-            if not pairs:
-                continue
-            dr = statistics.mean(a["distance_m"] / b["distance_m"] for a, b in pairs)
-            tr = statistics.mean(a["exploration_time_s"] / b["exploration_time_s"] for a, b in pairs)
-            print(f"| {world} | {variant} | {len(pairs)} | {dr:.3f} | {tr:.3f} |")
+            ok = lambda r: r["status"] == "complete" and r["coverage"] >= 0.95
+            pairs = [(r, base[r["seed"]]) for r in rs if r["seed"] in base and ok(r) and ok(base[r["seed"]])]
+            missed = ", ".join(f"{r['seed']}: {r['status']}, {r['coverage']:.3f}" for r in rs if not ok(r))
+            if pairs:
+                dr = statistics.mean(a["distance_m"] / b["distance_m"] for a, b in pairs)
+                tr = statistics.mean(a["exploration_time_s"] / b["exploration_time_s"] for a, b in pairs)
+                print(f"| {world} | {variant} | {len(pairs)} | {dr:.3f} | {tr:.3f} | {missed or '–'} |")
+            else:
+                print(f"| {world} | {variant} | 0 | – | – | {missed or '–'} |")
 
 
 if __name__ == "__main__":
