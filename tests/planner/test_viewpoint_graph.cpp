@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "analytic_scans.hpp"
+#include "lattice_fixture.hpp"
 #include "oto/planner/viewpoint_graph.hpp"
 
 namespace oto::planner {
@@ -24,12 +25,7 @@ struct SplitRoom {
 
 struct Fixture {
   SplitRoom room;
-  OccupancyMap map{[] {
-    OccupancyMap::Config c;
-    c.bounds_W = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(13, 13, 4));
-    c.z_shift_m = OccupancyMap::z_shift_for_ground(0.0, c.resolution_m);
-    return c;
-  }()};
+  OccupancyMap map{testing::ground_map_config(Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(13, 13, 4)))};
   TraversabilityMap trav{map, TraversabilityMap::Config{}};
   LocalViewpoints local;
   Fixture() {
@@ -45,15 +41,7 @@ struct Fixture {
         if (cell && trav.on_ground_of_size(*cell, 200)) local.lattice.push_back({*cell, trav.base_W(*cell), i, j});
       }
   }
-  int node_near(double x, double y) const {
-    int best = -1;
-    double bd = 1e9;
-    for (int k = 0; k < static_cast<int>(local.lattice.size()); ++k) {
-      const double d = (local.lattice[k].base_W.head<2>() - Eigen::Vector2d(x, y)).norm();
-      if (d < bd) bd = d, best = k;
-    }
-    return best;
-  }
+  int node_near(double x, double y) const { return testing::nearest_lattice_node(local, x, y); }
 };
 
 TEST(ViewpointGraph, OpenFloorDistanceIsNearStraight) {

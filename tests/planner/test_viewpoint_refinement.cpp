@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "analytic_scans.hpp"
+#include "lattice_fixture.hpp"
 #include "oto/planner/viewpoint_refinement.hpp"
 
 namespace oto::planner {
@@ -15,12 +16,7 @@ namespace {
 // 14 x 10 m room; a full-height partition at x = 7 from y = 0 to y = 7.
 struct Room {
   testing::AnalyticWorld world;
-  OccupancyMap map{[] {
-    OccupancyMap::Config c;
-    c.bounds_W = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(15, 11, 4));
-    c.z_shift_m = OccupancyMap::z_shift_for_ground(0.0, c.resolution_m);
-    return c;
-  }()};
+  OccupancyMap map{testing::ground_map_config(Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(15, 11, 4)))};
   TraversabilityMap trav{map, TraversabilityMap::Config{}};
   ViewpointConfig view;
   LocalViewpoints local;
@@ -38,15 +34,7 @@ struct Room {
         if (cell && trav.clearance_m(*cell) >= 0.6) local.lattice.push_back({*cell, trav.base_W(*cell), i, j});
       }
   }
-  int node_near(double x, double y) const {
-    int best = -1;
-    double bd = 1e9;
-    for (int k = 0; k < static_cast<int>(local.lattice.size()); ++k) {
-      const double d = (local.lattice[k].base_W.head<2>() - Eigen::Vector2d(x, y)).norm();
-      if (d < bd) bd = d, best = k;
-    }
-    return best;
-  }
+  int node_near(double x, double y) const { return testing::nearest_lattice_node(local, x, y); }
   // A viewpoint at the lattice node nearest (x, y) that sees one target of
   // `weight` half a metre away at sensor height.
   void add_viewpoint(double x, double y, int weight) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "oto/sim/scenario.hpp"
 #include "planner_config.hpp"
 #include "planner_driver.hpp"
@@ -10,18 +12,33 @@
 namespace oto {
 namespace {
 
-TEST(TareMini, ExploresToCompletionWithoutCollisions) {
-  sim::Scenario scenario(std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml", sim::RunConfig{});
-  scenario.ground_truth({});
-  // The parameters oto_explore would use on this world.
-  const planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
-  apps::PlannerDriver driver(config, scenario.start());
+// Held by pointer: the scenario's world refers to its own mesh, so it is never moved.
+std::unique_ptr<sim::Scenario> mini() {
+  auto scenario =
+      std::make_unique<sim::Scenario>(std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml", sim::RunConfig{});
+  scenario->ground_truth({});
+  return scenario;
+}
+
+// One closed-loop run, judged as every acceptance run is: complete, coverage
+// of the observable surface >= 0.95, no collision, in reasonable time.
+sim::RunResult run_and_check(const sim::Scenario& scenario, apps::PlannerDriver& driver) {
   const sim::RunResult r = sim::run_simulation(scenario.sim_world(), scenario.config().vehicle,
                                                scenario.config().sim, driver, 1);
   EXPECT_EQ(r.status, sim::RunStatus::kComplete);
   EXPECT_GE(r.coverage, 0.95);
   EXPECT_EQ(r.collisions, 0);
   EXPECT_LT(r.exploration_time_s, 600.0);
+  return r;
+}
+
+TEST(TareMini, ExploresToCompletionWithoutCollisions) {
+  const auto owner = mini();
+  const sim::Scenario& scenario = *owner;
+  // The parameters oto_explore would use on this world.
+  const planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
+  apps::PlannerDriver driver(config, scenario.start());
+  const sim::RunResult r = run_and_check(scenario, driver);
   RecordProperty("distance_m", std::to_string(r.distance_m));
   RecordProperty("exploration_time_s", std::to_string(r.exploration_time_s));
   RecordProperty("coverage", std::to_string(r.coverage));
@@ -33,18 +50,13 @@ TEST(TareMini, ExploresToCompletionWithoutCollisions) {
 // OTO with every part on; its selective frontier set is compared with the
 // full window detector in every cycle of the run.
 TEST(OtoMini, ExploresToCompletionAndSelectiveFrontiersMatchTheFullDetector) {
-  sim::Scenario scenario(std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml", sim::RunConfig{});
-  scenario.ground_truth({});
+  const auto owner = mini();
+  const sim::Scenario& scenario = *owner;
   planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1, "oto");
   config.measure_full_frontier = true;
   ASSERT_TRUE(config.oto.selective_frontiers && config.oto.refinement && config.oto.evaluation.enclosed_cost);
   apps::PlannerDriver driver(config, scenario.start());
-  const sim::RunResult r = sim::run_simulation(scenario.sim_world(), scenario.config().vehicle,
-                                               scenario.config().sim, driver, 1);
-  EXPECT_EQ(r.status, sim::RunStatus::kComplete);
-  EXPECT_GE(r.coverage, 0.95);
-  EXPECT_EQ(r.collisions, 0);
-  EXPECT_LT(r.exploration_time_s, 600.0);
+  const sim::RunResult r = run_and_check(scenario, driver);
   size_t mismatches = 0, measured = 0, refined = 0;
   for (const auto& c : driver.cycles()) {
     mismatches += c.frontier_mismatches;
