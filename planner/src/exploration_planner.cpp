@@ -132,8 +132,6 @@ void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, PlanRe
 std::vector<ViewpointCosts> ExplorationPlanner::evaluate(const LocalViewpoints& local, const Pose2_5& robot,
                                                          double t_s, PlanResult& result) {
   const EvaluationConfig& ev = config_.oto.evaluation;
-  std::vector<Eigen::Vector3d> positions;
-  for (const Viewpoint& v : local.viewpoints) positions.push_back(v.base_W);
   std::vector<EnclosedRegion> active;
   if (ev.enclosed_cost) {
     const auto t0 = Clock::now();
@@ -151,6 +149,8 @@ std::vector<ViewpointCosts> ExplorationPlanner::evaluate(const LocalViewpoints& 
         result.enclosed = true;
       }
     }
+    std::vector<Eigen::Vector3d> positions;
+    for (const Viewpoint& v : local.viewpoints) positions.push_back(v.base_W);
     active = enclosed_regions_.update(positions, local.horizon_W);
     result.active_regions = active.size();
     result.times.enclosed_ms = ms_since(t0);
@@ -323,14 +323,14 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     const Eigen::Vector3d g = trav_.base_W(*subspaces_.goal(*global_goal));
     costs.to_exit = [&, g](int i) { return (local.viewpoints[i].base_W - g).norm(); };
   }
-  UtilityFn utility = [](int, double marginal) { return marginal; };  // TARE: the gain
-  if (oto.refinement)
-    utility = [&](int v, double marginal) { return marginal * local.viewpoints[v].rank_scale; };
-  if (oto.evaluation.any()) {
-    // OTO: U = G exp(-c_total), G the (refined) gain; the tour starts where U is best.
-    utility = [&](int v, double marginal) {
-      return marginal * local.viewpoints[v].rank_scale * std::exp(-total_cost(oto.evaluation, vp_costs[v]));
-    };
+  // U = G exp(-c_total), G the (refined) gain. With OTO's parts off,
+  // rank_scale is 1 and there are no costs: exactly TARE's raw gain.
+  const UtilityFn utility = [&](int v, double marginal) {
+    const double cost = vp_costs.empty() ? 0.0 : total_cost(oto.evaluation, vp_costs[v]);
+    return marginal * local.viewpoints[v].rank_scale * std::exp(-cost);
+  };
+  if (!vp_costs.empty()) {
+    // The tour starts where U is best.
     costs.from_robot = [&](int v) {
       return local.viewpoints[v].path_distance_m + first_leg_extra_m(oto.evaluation, vp_costs[v]);
     };

@@ -81,10 +81,8 @@ std::vector<EnclosedRegion> EnclosedRegionMemory::update(const std::vector<Eigen
   for (const EnclosedRegion& r : regions_) {
     const bool holds = std::any_of(viewpoints_W.begin(), viewpoints_W.end(),
                                    [&](const Eigen::Vector3d& p) { return contains_xy(r.box_W, p); });
-    const Eigen::AlignedBox3d xy(Eigen::Vector3d(r.box_W.min().x(), r.box_W.min().y(), horizon_W.min().z()),
-                                 Eigen::Vector3d(r.box_W.max().x(), r.box_W.max().y(), horizon_W.min().z()));
-    const bool in_horizon = horizon_W.min().x() <= xy.min().x() && horizon_W.min().y() <= xy.min().y() &&
-                            horizon_W.max().x() >= xy.max().x() && horizon_W.max().y() >= xy.max().y();
+    const bool in_horizon = (horizon_W.min().head<2>().array() <= r.box_W.min().head<2>().array()).all() &&
+                            (horizon_W.max().head<2>().array() >= r.box_W.max().head<2>().array()).all();
     if (holds) active.push_back(r);
     if (holds || !in_horizon) kept.push_back(r);
   }

@@ -64,6 +64,19 @@ struct AnalyticWorld {
   }
 };
 
+// A room [0,10]x[0,8], 3 m high, with a 1.5 m door in the x = 10 wall
+// (y in [3, 4.5]) opening onto open ground; optionally with a ceiling.
+inline AnalyticWorld room_with_door(bool ceiling) {
+  AnalyticWorld w;
+  w.boxes.emplace_back(Eigen::Vector3d(-0.2, -0.2, 0), Eigen::Vector3d(10.2, 0, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(-0.2, 8, 0), Eigen::Vector3d(10.2, 8.2, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(-0.2, 0, 0), Eigen::Vector3d(0, 8, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(10.2, 3, 3));
+  w.boxes.emplace_back(Eigen::Vector3d(10, 4.5, 0), Eigen::Vector3d(10.2, 8, 3));
+  if (ceiling) w.boxes.emplace_back(Eigen::Vector3d(-0.2, -0.2, 3), Eigen::Vector3d(10.2, 8.2, 3.2));
+  return w;
+}
+
 // A VLP-16-like scan (16 channels over ±15°, `azimuths` columns) from origin.
 inline Scan lidar_scan(const AnalyticWorld& w, const Eigen::Vector3d& origin, double max_range = 15.0,
                        int azimuths = 360) {

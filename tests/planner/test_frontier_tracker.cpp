@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "analytic_scans.hpp"
+#include "map_fixtures.hpp"
 #include "oto/planner/frontier.hpp"
 #include "oto/planner/frontier_tracker.hpp"
 #include "oto/planner/occupancy_map.hpp"
@@ -22,26 +23,7 @@ constexpr double kSensorHeight = 0.75;
 constexpr double kFootprintRadius = 0.3;
 constexpr double kBodyHeight = 1.0;
 
-OccupancyMap::Config map_config() {
-  OccupancyMap::Config c;
-  c.resolution_m = 0.3;
-  c.bounds_W = kBounds;
-  c.z_shift_m = OccupancyMap::z_shift_for_ground(0.0, c.resolution_m);
-  return c;
-}
-
-// A ceilinged room [0,10]x[0,8] with a 1.5 m door in the x = 10 wall
-// (y in [3, 4.5]), opening onto open ground.
-testing::AnalyticWorld room_with_door() {
-  testing::AnalyticWorld w;
-  w.boxes.emplace_back(Eigen::Vector3d(-0.2, -0.2, 0), Eigen::Vector3d(10.2, 0, 3));
-  w.boxes.emplace_back(Eigen::Vector3d(-0.2, 8, 0), Eigen::Vector3d(10.2, 8.2, 3));
-  w.boxes.emplace_back(Eigen::Vector3d(-0.2, 0, 0), Eigen::Vector3d(0, 8, 3));
-  w.boxes.emplace_back(Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(10.2, 3, 3));
-  w.boxes.emplace_back(Eigen::Vector3d(10, 4.5, 0), Eigen::Vector3d(10.2, 8, 3));
-  w.boxes.emplace_back(Eigen::Vector3d(-0.2, -0.2, 3), Eigen::Vector3d(10.2, 8.2, 3.2));  // ceiling
-  return w;
-}
+OccupancyMap::Config map_config() { return testing::ground_map_config(kBounds); }  // 0.3 m cells
 
 // Ground poses every 0.5 m along a polyline: around the room, out the door.
 std::vector<Eigen::Vector3d> drive_path() {
@@ -64,7 +46,7 @@ const std::vector<size_t>& step(OccupancyMap& map, const testing::AnalyticWorld&
 std::vector<size_t> full(const OccupancyMap& map) { return FullFrontierDetector().detect(map, kBounds); }
 
 TEST(FrontierTracker, EqualsFullDetectorAfterEveryInsertAlongADrive) {
-  const auto w = room_with_door();
+  const auto w = testing::room_with_door(true);
   OccupancyMap map(map_config());
   FrontierTracker tracker;
   const auto poses = drive_path();
@@ -93,7 +75,7 @@ TEST(FrontierTracker, EqualsFullDetectorAfterEveryInsertAlongADrive) {
 }
 
 TEST(FrontierTracker, CellsInMatchesWindowedDetection) {
-  const auto w = room_with_door();
+  const auto w = testing::room_with_door(true);
   OccupancyMap map(map_config());
   FrontierTracker tracker;
   EXPECT_TRUE(tracker.cells_in(kBounds).empty());  // before any update
@@ -108,7 +90,7 @@ TEST(FrontierTracker, CellsInMatchesWindowedDetection) {
 }
 
 TEST(FrontierTracker, FootprintChangesAreTracked) {
-  const auto w = room_with_door();
+  const auto w = testing::room_with_door(true);
   OccupancyMap map(map_config());
   FrontierTracker tracker;
   tracker.update(map, step(map, w, {4, 3.75, 0}));
@@ -129,7 +111,7 @@ TEST(FrontierTracker, FootprintChangesAreTracked) {
 }
 
 TEST(FrontierTracker, DuplicateChangesAreEvaluatedOnce) {
-  const auto w = room_with_door();
+  const auto w = testing::room_with_door(true);
   OccupancyMap map(map_config());
   FrontierTracker once, twice;
   for (const auto& p : {Eigen::Vector3d(4, 3.75, 0), Eigen::Vector3d(8, 3.75, 0)}) {

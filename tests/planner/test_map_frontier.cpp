@@ -114,13 +114,7 @@ TEST(Frontier, OpenGroundHasARingAtTheRangeLimit) {
 }
 
 TEST(Frontier, DoorwayOpensFrontiersOutside) {
-  testing::AnalyticWorld w;
-  // Room with a 1.5 m door in the x = 10 wall (y in [3, 4.5]).
-  w.boxes.emplace_back(Eigen::Vector3d(-0.2, -0.2, 0), Eigen::Vector3d(10.2, 0, 3));
-  w.boxes.emplace_back(Eigen::Vector3d(-0.2, 8, 0), Eigen::Vector3d(10.2, 8.2, 3));
-  w.boxes.emplace_back(Eigen::Vector3d(-0.2, 0, 0), Eigen::Vector3d(0, 8, 3));
-  w.boxes.emplace_back(Eigen::Vector3d(10, 0, 0), Eigen::Vector3d(10.2, 3, 3));
-  w.boxes.emplace_back(Eigen::Vector3d(10, 4.5, 0), Eigen::Vector3d(10.2, 8, 3));
+  const testing::AnalyticWorld w = testing::room_with_door(false);
   OccupancyMap map(map_config(kBounds));
   map.insert(testing::lidar_scan(w, {4, 3.75, 0.75}));
   const auto f = frontiers(map);

@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "analytic_scans.hpp"
-#include "lattice_fixture.hpp"
+#include "map_fixtures.hpp"
 #include "oto/planner/viewpoint_graph.hpp"
 
 namespace oto::planner {

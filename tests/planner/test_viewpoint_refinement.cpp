@@ -7,7 +7,7 @@
 #include <algorithm>
 
 #include "analytic_scans.hpp"
-#include "lattice_fixture.hpp"
+#include "map_fixtures.hpp"
 #include "oto/planner/viewpoint_refinement.hpp"
 
 namespace oto::planner {

@@ -1,7 +1,6 @@
 #pragma once
-// Shared set-up of planner tests that need a mapped room with a viewpoint
-// lattice: a map config with the ground plane mid-layer, and the lattice node
-// nearest a point.
+// Shared set-up of planner tests on mapped analytic worlds: a map config with
+// the ground plane mid-layer, and the viewpoint-lattice node nearest a point.
 
 #include <Eigen/Geometry>
 #include <limits>
