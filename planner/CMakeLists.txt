@@ -14,6 +14,7 @@ add_library(oto_planner
   src/tsplib.cpp
   src/frontier.cpp
   src/frontier_tracker.cpp
+  src/frontier_inspection.cpp
   src/traversability.cpp
   src/graph_search.cpp
   src/line_of_sight.cpp

@@ -50,6 +50,7 @@ void ExplorationConfig::validate() const {
   selection.validate();
   subspaces.validate();
   atsp.validate();
+  inspection.validate();
   oto.validate();
   if (!(frontier_window_m > 0.0)) throw std::invalid_argument("frontier_window_m: must be > 0");
   if (frontier_cluster_min_cells < 1) throw std::invalid_argument("frontier_cluster_min_cells: must be >= 1");
@@ -76,6 +77,7 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
         return a;
       }()),
       rng_(config.seed),
+      inspection_(config.inspection),
       enclosed_detector_(config.oto.enclosed) {}
 
 void ExplorationPlanner::add_scan(const Scan& scan) {
@@ -110,10 +112,16 @@ void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, PlanRe
   // Both: frontiers outside the window keep their last status, so the rest
   // of the planner sees the same set either way (the subspaces judge cells
   // against frontier counts taken while the robot was in them).
+  // "Inside" is the detector's key range, not the cell centre: a boundary
+  // cell must be either re-detected or kept, never both or neither.
+  using Key = Eigen::Matrix<int64_t, 3, 1>;
+  const Key lo = map_.local_W(window.min()), hi = map_.local_W(window.max());
   std::vector<size_t> kept;
   kept.reserve(frontiers_.size() + inside.size());
-  for (size_t f : frontiers_)
-    if (!window.contains(map_.center_W(f))) kept.push_back(f);
+  for (size_t f : frontiers_) {
+    const Key l = map_.grid().local(f);
+    if ((l.array() < lo.array()).any() || (l.array() > hi.array()).any()) kept.push_back(f);
+  }
   std::vector<size_t> merged;
   merged.reserve(kept.size() + inside.size());
   std::merge(kept.begin(), kept.end(), inside.begin(), inside.end(), std::back_inserter(merged));
@@ -218,7 +226,9 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
 
   auto t0 = Clock::now();
   update_frontiers(base, result);
-  const auto clusters = cluster_frontiers(map_, frontiers_, config_.frontier_cluster_min_cells);
+  const Eigen::Vector3d eye = base + Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m);
+  const auto open_clusters =
+      cluster_frontiers(map_, inspection_.update(map_, frontiers_, eye), config_.frontier_cluster_min_cells);
   result.times.frontiers_ms = ms_since(t0);
   result.frontier_cells = frontiers_.size();
 
@@ -239,7 +249,6 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   // Give up on targets the map says the robot sees from where it stands, but
   // which its scans have not covered after a few cycles (the map's line of
   // sight and a block's cells are approximations of what the sensor gets).
-  const Eigen::Vector3d eye = base + Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m);
   for (const TargetBlock& t : local.targets) {
     if (!sees(map_, eye, t.position_W, coverage_.coverage_range_m(), config_.viewpoints)) continue;
     if (++seen_from_robot_[t.cell] >= kGiveUpCycles)
@@ -248,8 +257,8 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   result.times.viewpoints_ms = ms_since(t0);
 
   t0 = Clock::now();
-  subspaces_.update_from_local(local, config_.viewpoints.lattice_resolution_m, base);
-  subspaces_.update_from_frontiers(clusters, trav_, 3 * static_cast<size_t>(config_.frontier_cluster_min_cells));
+  subspaces_.update_from_local(local, config_.viewpoints.lattice_resolution_m);
+  subspaces_.update_from_frontiers(open_clusters, trav_, 3 * static_cast<size_t>(config_.frontier_cluster_min_cells));
   const std::vector<size_t> exploring = subspaces_.exploring();
   result.exploring_subspaces = exploring.size();
   // Global tour over the exploring subspaces, priced on the roadmap.
@@ -347,38 +356,49 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     const bool still_exploring = g && subspaces_.state(*global_commit_) == SubspaceState::kExploring;
     const bool reached = still_exploring && (trav_.base_W(*g) - base).norm() <= 2.0;
     // Arrived and the cell is still exploring: what is left there cannot be
-    // resolved from the ground (sending the robot back would loop).
-    if (reached) subspaces_.accept_as_covered(*global_commit_);
+    // resolved from the ground (sending the robot back would loop). Its open
+    // frontiers count as looked at, although not all were in line of sight.
+    if (reached) {
+      subspaces_.accept_as_covered(*global_commit_);
+      for (const FrontierCluster& f : open_clusters)
+        if (subspaces_.cell_of(f.lowest_W) == global_commit_) inspection_.close(f.cells.begin(), f.cells.end());
+    }
     const bool valid = still_exploring && !reached && !subspaces_.unreachable(*global_commit_) &&
                        t_s - global_commit_time_s_ < 90.0;
     if (!valid) global_commit_.reset();
   }
-  const bool local_worth = tour && !tour->viewpoints.empty() &&
-                           (!global_commit_ || tour->covered_gain >= 3.0 * config_.selection.min_gain);
+  // Commit to the first viewpoint until it is reached (or 20 s pass, or it
+  // becomes unreachable): the randomized covers and the open tour's free end
+  // differ from cycle to cycle, and following a new first stop every second
+  // makes the vehicle dither between equally good directions. The commitment
+  // holds even if the tour comes up empty meanwhile: targets near the
+  // horizon's edge leave it as the robot moves, and dropping the viewpoint
+  // then rocks the robot between it and the global goal.
+  std::optional<size_t> committed;
+  if (committed_goal_ && t_s - commit_time_s_ < 20.0 && robot_field.distance_m(*committed_goal_)) {
+    if ((trav_.base_W(*committed_goal_) - base).norm() < 0.5) {
+      // Reached: whatever it promised and the scans from here did not
+      // deliver is given up, so the next cover does not send the robot back.
+      for (const Viewpoint& v : local.viewpoints)
+        if (v.floor_cell == *committed_goal_)
+          for (int t : v.targets)
+            for (size_t c : local.targets[t].cells) coverage_.give_up(c);
+    } else {
+      committed = committed_goal_;
+    }
+  }
+  const bool tour_found = tour && !tour->viewpoints.empty();
+  const bool local_worth =
+      committed || (tour_found && (!global_commit_ || tour->covered_gain >= 3.0 * config_.selection.min_gain));
   if (local_worth) {
     global_commit_.reset();
-    result.selected_viewpoints = tour->viewpoints.size();
-    result.tour_gain = tour->covered_gain;
-    // Commit to the first viewpoint until it is reached (or 20 s pass, or it
-    // becomes unreachable): the randomized covers and the open tour's free end
-    // differ from cycle to cycle, and following a new first stop every second
-    // makes the vehicle dither between equally good directions.
-    std::optional<size_t> committed;
-    if (committed_goal_ && t_s - commit_time_s_ < 20.0 && robot_field.distance_m(*committed_goal_)) {
-      if ((trav_.base_W(*committed_goal_) - base).norm() < 0.5) {
-        // Reached: whatever it promised and the scans from here did not
-        // deliver is given up, so the next cover does not send the robot back.
-        for (const Viewpoint& v : local.viewpoints)
-          if (v.floor_cell == *committed_goal_)
-            for (int t : v.targets)
-              for (size_t c : local.targets[t].cells) coverage_.give_up(c);
-      } else {
-        committed = committed_goal_;
-      }
+    if (tour_found) {
+      result.selected_viewpoints = tour->viewpoints.size();
+      result.tour_gain = tour->covered_gain;
     }
     std::vector<size_t> stops{*robot_floor};
     if (committed) stops.push_back(*committed);
-    for (size_t k = 0; k < tour->viewpoints.size() && stops.size() < 4; ++k) {
+    for (size_t k = 0; tour_found && k < tour->viewpoints.size() && stops.size() < 4; ++k) {
       const Viewpoint& v = local.viewpoints[tour->viewpoints[k]];
       if (!committed || (v.base_W - trav_.base_W(*committed)).norm() > 1.0) stops.push_back(v.floor_cell);
     }

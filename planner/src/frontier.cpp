@@ -64,6 +64,7 @@ std::vector<FrontierCluster> cluster_frontiers(const OccupancyMap& map, const st
     c.centroid_W.setZero();
     for (size_t i : c.cells) c.centroid_W += map.center_W(i);
     c.centroid_W /= static_cast<double>(c.cells.size());
+    c.lowest_W = map.center_W(c.cells.front());  // indices are z-major
     clusters.push_back(std::move(c));
   }
   std::stable_sort(clusters.begin(), clusters.end(),

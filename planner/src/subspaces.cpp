@@ -24,8 +24,6 @@ Subspaces::Subspaces(const Eigen::AlignedBox3d& bounds_W, const Config& config)
   goal_.assign(n, std::nullopt);
   goal_gain_.assign(n, 0.0);
   unreachable_.assign(n, 0);
-  frontiers_when_judged_.assign(n, 0);
-  frontiers_now_.assign(n, 0);
 }
 
 std::optional<size_t> Subspaces::cell_of(const Eigen::Vector3d& p_W) const {
@@ -44,8 +42,7 @@ Eigen::Vector3d Subspaces::centre_W(size_t cell) const {
                                            (z + 0.5) * config_.cell_height_m);
 }
 
-void Subspaces::update_from_local(const LocalViewpoints& local, double inner_margin_m,
-                                  const Eigen::Vector3d& robot_W) {
+void Subspaces::update_from_local(const LocalViewpoints& local, double inner_margin_m) {
   Eigen::AlignedBox3d inner = local.horizon_W;
   inner.min().head<2>().array() += inner_margin_m;
   inner.max().head<2>().array() -= inner_margin_m;
@@ -56,11 +53,6 @@ void Subspaces::update_from_local(const LocalViewpoints& local, double inner_mar
     const Eigen::Vector3d probe(centre.x(), centre.y(), local.horizon_W.center().z());
     if (!inner.contains(probe) || cell_of(probe) != c) continue;
     judged[c] = 1;
-    const Eigen::Vector3d d = (centre - robot_W).cwiseAbs();
-    // In the cell itself: from the next cell over, walls can hide its frontiers.
-    const bool near = d.x() <= 0.5 * config_.cell_size_m && d.y() <= 0.5 * config_.cell_size_m &&
-                      d.z() <= 0.5 * config_.cell_height_m;
-    if (near) frontiers_when_judged_[c] = frontiers_now_[c];
     state_[c] = SubspaceState::kCovered;
     goal_[c].reset();
     goal_gain_[c] = 0.0;
@@ -77,29 +69,33 @@ void Subspaces::update_from_local(const LocalViewpoints& local, double inner_mar
   }
 }
 
-void Subspaces::update_from_frontiers(const std::vector<FrontierCluster>& clusters, const TraversabilityMap& trav,
-                                      size_t reopen_margin_cells) {
-  std::fill(frontiers_now_.begin(), frontiers_now_.end(), 0);
-  for (const FrontierCluster& f : clusters)
-    if (const auto c = cell_of(f.centroid_W)) frontiers_now_[*c] += f.cells.size();
-  for (const FrontierCluster& f : clusters) {
-    const auto c = cell_of(f.centroid_W);
-    if (!c || state_[*c] == SubspaceState::kExploring) continue;
-    const bool reopen = state_[*c] == SubspaceState::kCovered &&
-                        frontiers_now_[*c] > frontiers_when_judged_[*c] + reopen_margin_cells;
-    if (state_[*c] == SubspaceState::kCovered && !reopen) continue;
-    // Frontiers more than 2 m above any floor nearby are out of a ground
-    // robot's reach (the tops of walls): no goal for them.
-    const auto floor = trav.floor_near(f.centroid_W, 2.0, 6.0);
+void Subspaces::update_from_frontiers(const std::vector<FrontierCluster>& open_clusters,
+                                      const TraversabilityMap& trav, size_t reopen_margin_cells) {
+  // Frontiers more than 2 m above any floor nearby are out of a ground
+  // robot's reach (the tops of walls): they give no goal and count for nothing.
+  struct Reachable {
+    size_t cell, floor, size;
+  };
+  std::vector<Reachable> reachable;
+  std::vector<size_t> open_cells(state_.size(), 0);
+  for (const FrontierCluster& f : open_clusters) {
+    const auto c = cell_of(f.lowest_W);
+    if (!c) continue;
+    const auto floor = trav.floor_near(f.lowest_W, 2.0, 6.0);
     if (!floor || !trav.on_ground_of_size(*floor, kMinGroundCells)) continue;
-    state_[*c] = SubspaceState::kExploring;
-    goal_[*c] = floor;
-    goal_gain_[*c] = 0.0;
+    reachable.push_back({*c, *floor, f.cells.size()});
+    open_cells[*c] += f.cells.size();
+  }
+  for (const Reachable& r : reachable) {
+    if (state_[r.cell] == SubspaceState::kExploring) continue;
+    if (state_[r.cell] == SubspaceState::kCovered && open_cells[r.cell] <= reopen_margin_cells) continue;
+    state_[r.cell] = SubspaceState::kExploring;
+    goal_[r.cell] = r.floor;  // the largest cluster's (clusters come largest first)
+    goal_gain_[r.cell] = 0.0;
   }
 }
 
 void Subspaces::accept_as_covered(size_t cell) {
-  frontiers_when_judged_[cell] = frontiers_now_[cell];
   state_[cell] = SubspaceState::kCovered;
   goal_[cell].reset();
   goal_gain_[cell] = 0.0;

@@ -14,6 +14,7 @@
 #include "oto/planner/atsp.hpp"
 #include "oto/planner/enclosed_region.hpp"
 #include "oto/planner/frontier.hpp"
+#include "oto/planner/frontier_inspection.hpp"
 #include "oto/planner/frontier_tracker.hpp"
 #include "oto/planner/graph_search.hpp"
 #include "oto/planner/occupancy_map.hpp"
@@ -55,6 +56,7 @@ struct ExplorationConfig {
   Subspaces::Config subspaces;
   Roadmap::Config roadmap;
   AtspSolver::Config atsp;
+  FrontierInspection::Config inspection;
   double frontier_window_m = 60.0;    // full-map frontier detection window (TARE: rolling grid)
   int frontier_cluster_min_cells = 8;
   int local_tour_kicks = 150;         // ATSP effort per local tour (10 tours per cycle)
@@ -106,6 +108,7 @@ class ExplorationPlanner {
   const TraversabilityMap& traversability() const { return trav_; }
   const Subspaces& subspaces() const { return subspaces_; }
   const std::vector<size_t>& frontier_cells() const { return frontiers_; }
+  const FrontierInspection& inspection() const { return inspection_; }
 
  private:
   void update_frontiers(const Eigen::Vector3d& robot_W, PlanResult& result);
@@ -128,6 +131,7 @@ class ExplorationPlanner {
   static constexpr int kGiveUpCycles = 3;
   std::unordered_map<size_t, int> seen_from_robot_;  // target cell -> cycles seen from the robot
   std::vector<size_t> frontiers_;  // sorted grid indices
+  FrontierInspection inspection_;  // frontiers looked at from close by no longer keep subspaces open
   FrontierTracker tracker_;                // selective updating
   std::vector<size_t> changed_since_plan_; // map changes the tracker has not seen
   EnclosedRegionDetector enclosed_detector_;

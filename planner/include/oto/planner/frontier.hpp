@@ -43,6 +43,10 @@ class FullFrontierDetector {
 struct FrontierCluster {
   std::vector<size_t> cells;   // grid indices, sorted
   Eigen::Vector3d centroid_W;
+  // Centre of the lowest cell (the first in index order): where a ground
+  // robot gets at the cluster. A doorway's cluster runs from the floor to
+  // above the walls, and its centroid can hang more than 2 m above the floor.
+  Eigen::Vector3d lowest_W;
 };
 
 // 26-connected components with at least min_size cells, largest first (ties

@@ -28,18 +28,18 @@ class Subspaces {
 
   // Cells whose centre lies in the inner part of the horizon are judged by the
   // local viewpoints: exploring if one of their viewpoints has gain, else covered.
-  // The frontier cells a cell holds are accepted as unresolvable (its
-  // baseline) only when the robot is in or next to it: frontiers seen from
-  // afar, with no viewpoint near enough to see them, must still be visited.
-  void update_from_local(const LocalViewpoints& local, double inner_margin_m, const Eigen::Vector3d& robot_W);
-  // Unseen cells containing a frontier cluster become exploring, with a goal
-  // near the cluster (none found: left unseen). A covered cell re-opens when
-  // it holds clearly more frontier cells than its baseline.
-  void update_from_frontiers(const std::vector<FrontierCluster>& clusters, const TraversabilityMap& trav,
+  void update_from_local(const LocalViewpoints& local, double inner_margin_m);
+  // `open_clusters` are the frontiers the robot has not yet looked at from
+  // close by (the planner's rule). Clusters with a floor near their lowest
+  // cell (a goal for a ground robot), counted in that cell's subspace, make an unseen cell exploring, and a covered cell
+  // too once it holds more than reopen_margin_cells such cells: a cell is
+  // covered only when its viewpoints are exhausted and its reachable
+  // frontiers were visited, wherever the robot happened to pass.
+  void update_from_frontiers(const std::vector<FrontierCluster>& open_clusters, const TraversabilityMap& trav,
                              size_t reopen_margin_cells);
   void mark_unreachable(size_t cell) { unreachable_[cell] = 1; }
-  // The robot stood at the cell's goal and what kept it exploring is still
-  // there: its frontiers become its baseline and it is covered.
+  // The robot stood at the cell's goal: covered until new evidence reopens it
+  // (the planner also closes the cell's open frontiers).
   void accept_as_covered(size_t cell);
 
   size_t size() const { return state_.size(); }
@@ -61,8 +61,6 @@ class Subspaces {
   std::vector<std::optional<size_t>> goal_;
   std::vector<double> goal_gain_;
   std::vector<uint8_t> unreachable_;
-  std::vector<size_t> frontiers_when_judged_;
-  std::vector<size_t> frontiers_now_;
   static constexpr size_t kMinGroundCells = 200;  // 18 m² at 0.3 m: not the top of a box or a wall
 };
 

@@ -1,0 +1,134 @@
+// Frontier inspection and the subspace states that depend on it, on the room
+// with a door (analytic scans): frontiers round a door jamb stay open from
+// inside the room however close the robot gets, and are closed once it
+// stands in the doorway; open reachable frontiers keep a subspace exploring
+// wherever the robot is.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "analytic_scans.hpp"
+#include "map_fixtures.hpp"
+#include "oto/planner/frontier_inspection.hpp"
+#include "oto/planner/subspaces.hpp"
+
+namespace oto::planner {
+namespace {
+
+const Eigen::AlignedBox3d kBounds(Eigen::Vector3d(-2, -2, -1), Eigen::Vector3d(22, 12, 4));
+
+// The room [0,10]x[0,8] with a ceiling, mapped from inside only: its
+// frontiers lie outside, beyond the door in the x = 10 wall (y in [3, 4.5]).
+struct MappedRoom {
+  OccupancyMap map{testing::ground_map_config(kBounds)};
+  TraversabilityMap trav{map, TraversabilityMap::Config{}};
+  std::vector<size_t> frontiers;
+  MappedRoom() {
+    const testing::AnalyticWorld w = testing::room_with_door(true);
+    for (double x : {3.0, 6.0, 9.0}) map.insert(testing::lidar_scan(w, {x, 3.75, 0.75}));
+    trav.invalidate();
+    frontiers = FullFrontierDetector().detect(map, kBounds);
+  }
+  // Frontier cells within r (horizontally) of (x, y).
+  size_t near(double x, double y, double r) const {
+    return std::count_if(frontiers.begin(), frontiers.end(), [&](size_t f) {
+      return (map.center_W(f).head<2>() - Eigen::Vector2d(x, y)).norm() <= r;
+    });
+  }
+};
+
+TEST(FrontierInspection, JambHidesFrontiersUntilTheRobotStandsInTheDoorway) {
+  const MappedRoom room;
+  ASSERT_FALSE(room.frontiers.empty());
+  for (size_t f : room.frontiers) ASSERT_GT(room.map.center_W(f).x(), 10.0);
+  FrontierInspection inspection(FrontierInspection::Config{});
+  // Inside, beside the wall south of the door: frontiers are within reach
+  // but behind the jamb.
+  const Eigen::Vector3d beside_door(9.3, 1.8, 0.75);
+  ASSERT_GT(room.near(beside_door.x(), beside_door.y(), 3.0), 5u);
+  EXPECT_EQ(inspection.update(room.map, room.frontiers, beside_door).size(), room.frontiers.size());
+  // In the doorway the same frontiers are in plain sight.
+  const Eigen::Vector3d doorway(10.1, 3.75, 0.75);
+  const std::vector<size_t> open = inspection.update(room.map, room.frontiers, doorway);
+  EXPECT_LT(open.size(), room.frontiers.size());
+  for (size_t f : room.frontiers) {
+    const double d = (room.map.center_W(f).head<2>() - doorway.head<2>()).norm();
+    if (d > 3.0) {
+      EXPECT_FALSE(inspection.inspected(f));  // out of reach stays open
+    }
+  }
+  // Once inspected, a cell stays so (from anywhere).
+  EXPECT_EQ(inspection.update(room.map, room.frontiers, Eigen::Vector3d(2, 2, 0.75)).size(), open.size());
+}
+
+TEST(Subspaces, OpenReachableFrontiersKeepACellExploringWhereverTheRobotIs) {
+  const MappedRoom room;
+  Subspaces::Config sc;
+  Subspaces subspaces(kBounds, sc);
+  // Robot in the room, horizon over everything, no viewpoint with gain: every
+  // judged cell is covered by the local rule.
+  LocalViewpoints local;
+  local.horizon_W = Eigen::AlignedBox3d(Eigen::Vector3d(-10, -10, -1), Eigen::Vector3d(30, 20, 4));
+  subspaces.update_from_local(local, 0.0);
+  const auto clusters = cluster_frontiers(room.map, room.frontiers, 8);
+  ASSERT_FALSE(clusters.empty());
+  const auto cell = subspaces.cell_of(clusters.front().lowest_W);
+  ASSERT_TRUE(cell);
+  EXPECT_EQ(subspaces.state(*cell), SubspaceState::kCovered);
+  // Few open cells (not above the margin): the cell stays covered.
+  subspaces.update_from_frontiers(clusters, room.trav, 100000);
+  EXPECT_EQ(subspaces.state(*cell), SubspaceState::kCovered);
+  // Clearly more: exploring, its goal on floor near the cluster.
+  subspaces.update_from_frontiers(clusters, room.trav, 0);
+  ASSERT_EQ(subspaces.state(*cell), SubspaceState::kExploring);
+  ASSERT_TRUE(subspaces.goal(*cell));
+  const Eigen::Vector3d goal = room.trav.base_W(*subspaces.goal(*cell));
+  EXPECT_LT((goal - clusters.front().lowest_W).head<2>().norm(), 6.0);
+  // Judged again from the room (still no gain): reopened again, because the
+  // frontiers were not closed.
+  subspaces.update_from_local(local, 0.0);
+  subspaces.update_from_frontiers(clusters, room.trav, 0);
+  EXPECT_EQ(subspaces.state(*cell), SubspaceState::kExploring);
+  // With the frontiers closed (no open clusters), the local rule's verdict stands.
+  subspaces.update_from_local(local, 0.0);
+  subspaces.update_from_frontiers({}, room.trav, 0);
+  EXPECT_EQ(subspaces.state(*cell), SubspaceState::kCovered);
+}
+
+TEST(Subspaces, ATallClusterIsReachedFromItsLowestCell) {
+  // A doorway's cluster runs from the floor to above the walls: its centroid
+  // hangs 2.6 m up, more than the 2 m a floor may lie below a goal.
+  const MappedRoom room;
+  FrontierCluster tall;
+  tall.cells.assign(room.frontiers.begin(), room.frontiers.begin() + std::min<size_t>(40, room.frontiers.size()));
+  tall.centroid_W = Eigen::Vector3d(10.6, 3.75, 2.6);
+  tall.lowest_W = Eigen::Vector3d(10.6, 3.75, 0.3);
+  Subspaces subspaces(kBounds, Subspaces::Config{});
+  subspaces.update_from_frontiers({tall}, room.trav, 0);
+  const auto cell = subspaces.cell_of(tall.lowest_W);
+  ASSERT_TRUE(cell);
+  EXPECT_EQ(subspaces.state(*cell), SubspaceState::kExploring);
+}
+
+TEST(Subspaces, FrontiersFarAboveAnyFloorOpenNothing) {
+  // A room without ceiling, 2.5 m walls 7-8 m away: the +15° beams clear
+  // them, and its frontiers lie above the walls, out of a ground robot's reach.
+  const Eigen::AlignedBox3d bounds(Eigen::Vector3d(-2, -2, -1), Eigen::Vector3d(18, 16, 4));
+  OccupancyMap map{testing::ground_map_config(bounds)};
+  TraversabilityMap trav{map, TraversabilityMap::Config{}};
+  testing::AnalyticWorld w;
+  w.add_room(0, 0, 16, 14, 2.5);
+  map.insert(testing::lidar_scan(w, {8, 7, 0.75}));
+  trav.invalidate();
+  const auto cells = FullFrontierDetector().detect(map, bounds);
+  ASSERT_FALSE(cells.empty());
+  const auto clusters = cluster_frontiers(map, cells, 3);
+  ASSERT_FALSE(clusters.empty());
+  Subspaces subspaces(bounds, Subspaces::Config{});
+  subspaces.update_from_frontiers(clusters, trav, 0);
+  EXPECT_TRUE(subspaces.exploring().empty());
+}
+
+}  // namespace
+}  // namespace oto::planner
