@@ -23,6 +23,7 @@ PACKAGES=(
   libosmesa6-dev libyaml-cpp-dev libpng-dev
   libgtest-dev libbenchmark-dev
   assimp-testmodels
+  python3-matplotlib
 )
 
 missing=()

@@ -9,3 +9,4 @@ target_link_libraries(oto_sim_mesh PUBLIC oto_types Eigen3::Eigen PRIVATE assimp
 include(${CMAKE_CURRENT_SOURCE_DIR}/render.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/worldgen.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/core.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/bench.cmake)

@@ -69,3 +69,11 @@ add_executable(test_frontier_replay scenario/test_frontier_replay.cpp)
 target_link_libraries(test_frontier_replay PRIVATE oto_app_config oto_sim oto_planner GTest::gtest_main oto_warnings)
 target_compile_definitions(test_frontier_replay PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_frontier_replay DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The benchmark harness (oto_bench): bad arguments, baseline/check/report on
+# a synthetic bench folder, and real mini-world benches (whole, sharded,
+# interrupted and resumed, capped).
+add_test(NAME cli_bench_args COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_args.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_bench_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_check.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_bench COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_bench PROPERTIES TIMEOUT 1500)

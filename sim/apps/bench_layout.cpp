@@ -1,0 +1,126 @@
+#include "bench_layout.hpp"
+
+#include <algorithm>
+#include <array>
+#include <tuple>
+
+#include "bench_common.hpp"
+#include "bench_json.hpp"
+
+namespace oto::bench {
+
+namespace {
+
+int paper_rank(const std::string& world) {
+  static const std::array<const char*, 3> kPaperOrder = {"maze", "indoor", "garage"};
+  for (size_t i = 0; i < kPaperOrder.size(); ++i)
+    if (world == kPaperOrder[i]) return static_cast<int>(i);
+  return static_cast<int>(kPaperOrder.size());
+}
+
+std::optional<uint64_t> parse_seed_dir(const std::string& name) {
+  const std::string prefix = "seed-";
+  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) return {};
+  const std::string digits = name.substr(prefix.size());
+  if (digits.size() > 18 || digits.find_first_not_of("0123456789") != std::string::npos) return {};
+  return std::stoull(digits);
+}
+
+std::vector<fs::path> subdirs(const fs::path& dir) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.empty() || name[0] == '.' || name.find(".partial-") != std::string::npos) continue;
+    if (it->is_directory(ec)) out.push_back(it->path());
+  }
+  return out;
+}
+
+double number(const Json& j, const char* key, const fs::path& file) {
+  const Json* v = j.find(key);
+  if (!v || !v->is_number())
+    throw InputError(file.string() + ": key '" + key + "' missing or not a number");
+  return v->number();
+}
+
+}  // namespace
+
+bool world_less(const std::string& a, const std::string& b) {
+  return std::make_tuple(paper_rank(a), a) < std::make_tuple(paper_rank(b), b);
+}
+
+bool trial_less(const TrialKey& a, const TrialKey& b) {
+  if (a.world != b.world) return world_less(a.world, b.world);
+  return std::tie(a.method, a.seed) < std::tie(b.method, b.seed);
+}
+
+std::string trial_name(const TrialKey& key) {
+  return key.world + "/" + key.method + "/seed-" + std::to_string(key.seed);
+}
+
+fs::path trial_dir(const fs::path& out, const TrialKey& key) {
+  return out / key.world / key.method / ("seed-" + std::to_string(key.seed));
+}
+
+bool is_finished(const fs::path& out, const TrialKey& key) {
+  std::error_code ec;
+  return fs::is_regular_file(trial_dir(out, key) / "summary.json", ec);
+}
+
+void remove_staging(const fs::path& out, const TrialKey& key) {
+  const fs::path dir = trial_dir(out, key);
+  const std::string prefix = dir.filename().string() + ".partial-";
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (fs::directory_iterator it(dir.parent_path(), ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) == 0) stale.push_back(it->path());
+  }
+  for (const auto& p : stale) fs::remove_all(p, ec);
+}
+
+TrialSummary read_summary(const fs::path& out, const TrialKey& key) {
+  const fs::path file = trial_dir(out, key) / "summary.json";
+  const Json j = read_json_file(file);
+  TrialSummary s;
+  s.key = key;
+  const Json* status = j.find("status");
+  if (!status || !status->is_string()) throw InputError(file.string() + ": key 'status' missing");
+  s.status = status->string();
+  s.exploration_time_s = number(j, "exploration_time_s", file);
+  s.distance_m = number(j, "distance_m", file);
+  s.coverage = number(j, "coverage", file);
+  s.collisions = static_cast<int64_t>(number(j, "collisions", file));
+  if (const Json* v = j.find("explored_volume_m3"); v && v->is_number())
+    s.explored_volume_m3 = v->number();
+  // Older runs lack sim_time_s; the exploration time is a lower bound of it.
+  if (const Json* v = j.find("sim_time_s"); v && v->is_number())
+    s.sim_time_s = v->number();
+  else
+    s.sim_time_s = s.exploration_time_s;
+  if (const Json* v = j.find_path("planner_ms.median"); v && v->is_number())
+    s.planner_ms_median = v->number();
+  if (const Json* v = j.find_path("frontier_update_ms.median"); v && v->is_number())
+    s.frontier_update_ms_median = v->number();
+  return s;
+}
+
+std::vector<TrialKey> find_finished(const fs::path& out) {
+  std::vector<TrialKey> keys;
+  for (const auto& world : subdirs(out)) {
+    for (const auto& method : subdirs(world)) {
+      for (const auto& seed : subdirs(method)) {
+        const auto number = parse_seed_dir(seed.filename().string());
+        if (!number) continue;
+        std::error_code ec;
+        if (!fs::is_regular_file(seed / "summary.json", ec)) continue;
+        keys.push_back({world.filename().string(), method.filename().string(), *number});
+      }
+    }
+  }
+  std::sort(keys.begin(), keys.end(), trial_less);
+  return keys;
+}
+
+}  // namespace oto::bench

@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# oto_bench end to end on the mini world (tare, oto x 2 seeds, --no-render):
+# the same table.csv from one whole bench, from 2 shards merged, and from a
+# bench stopped by SIGTERM (signal forwarded to its trials, nothing
+# half-written) then resumed; a stale staging folder and a trial folder
+# without summary.json are cleaned up / run again; SIGINT stops a bench too,
+# and a second bench in a busy folder is refused.
+# With --cap-factor 0.5 tare hits the cap: ">" in table.md, and the sharded
+# bench (which cannot know the cap) leaves tare out at merge until --resume.
+#   tests/cli/bench.sh BUILD_BIN_DIR SOURCE_DIR
+set -uo pipefail
+BENCH="$1/oto_bench"
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fails=0
+fail() { echo "FAIL $*"; fails=$((fails+1)); }
+COMMON=(--worlds mini --methods tare,oto --trials 2 --no-render --cache-dir "$T/cache" --no-plots)
+
+"$BENCH" "${COMMON[@]}" --jobs 2 --out "$T/whole" > "$T/whole.log" 2>&1 || { fail "whole bench exit $?"; cat "$T/whole.log"; }
+[[ -f "$T/whole/table.csv" && -f "$T/whole/table.md" && -f "$T/whole/mini/cap.yaml" ]] || fail "whole bench lacks table.csv, table.md or mini/cap.yaml"
+[[ $(tail -n +2 "$T/whole/table.csv" | wc -l) -eq 2 ]] || fail "table.csv should have 2 rows"
+grep -q "time_cap_s:" "$T/whole/mini/cap.yaml" || fail "cap.yaml has no time_cap_s"
+grep -q "mini: others capped at" "$T/whole.log" || fail "no cap announced: $(cat "$T/whole.log")"
+for m in tare oto; do for s in 1 2; do
+  [[ -f "$T/whole/mini/$m/seed-$s/summary.json" ]] || fail "whole: no summary for $m seed $s"
+done; done
+echo "ok   whole bench: $(tail -n +2 "$T/whole/table.csv" | cut -d, -f1-4 | tr '\n' ' ')"
+
+# Two shards, then merge.
+for k in 1 2; do
+  "$BENCH" "${COMMON[@]}" --jobs 1 --shard "$k/2" --out "$T/shard-$k" > "$T/shard-$k.log" 2>&1 &
+done
+wait
+"$BENCH" merge --out "$T/merged" "$T/shard-1" "$T/shard-2" --no-plots > "$T/merge.log" 2>&1 || { fail "merge exit $?"; cat "$T/merge.log"; }
+cmp "$T/whole/table.csv" "$T/merged/table.csv" && echo "ok   2 shards merged: same table.csv" || fail "sharded table.csv differs from the whole one"
+
+# SIGTERM after the first trial: forwarded, waited for, exit non-zero, finished trials kept.
+"$BENCH" "${COMMON[@]}" --jobs 2 --out "$T/killed" > "$T/killed.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do compgen -G "$T/killed/mini/*/seed-*/summary.json" > /dev/null && break; sleep 0.2; done
+kill -TERM "$pid"
+wait "$pid"; rc=$?
+[[ $rc -ne 0 ]] && echo "ok   SIGTERM: exit $rc" || fail "SIGTERM: exit 0"
+grep -q "killed by signal 15" "$T/killed.log" || fail "SIGTERM was not forwarded to a running trial: $(cat "$T/killed.log")"
+pgrep -f -- "--out $T/killed/" > /dev/null && fail "oto_explore children still running after oto_bench exited"
+compgen -G "$T/killed/mini/*/seed-*.partial-*" > /dev/null && fail "staging left behind"
+for d in "$T"/killed/mini/*/seed-*; do [[ -f "$d/summary.json" ]] || fail "half-written trial $d"; done
+# A stale staging folder and a trial folder without summary.json: cleaned and run again.
+mkdir -p "$T/killed/mini/tare/seed-1.partial-99999" "$T/killed/mini/tare/seed-2"
+echo junk > "$T/killed/mini/tare/seed-2/metrics.csv"
+"$BENCH" "${COMMON[@]}" --jobs 2 --out "$T/killed" > "$T/nores.log" 2>&1; rc=$?
+[[ $rc -eq 2 ]] || fail "re-running into a started bench without --resume: exit $rc (want 2)"
+"$BENCH" "${COMMON[@]}" --jobs 2 --out "$T/killed" --resume > "$T/resume.log" 2>&1 || { fail "resume exit $?"; cat "$T/resume.log"; }
+compgen -G "$T/killed/mini/*/seed-*.partial-*" > /dev/null && fail "stale staging folder not removed"
+cmp "$T/whole/table.csv" "$T/killed/table.csv" && echo "ok   killed + --resume: same table.csv" || fail "resumed table.csv differs"
+# --resume of a finished bench runs nothing and gives the same table; report remakes it.
+"$BENCH" --resume --out "$T/whole" --no-plots > "$T/again.log" 2>&1 || fail "resume of a finished bench: exit $?"
+grep -q "\[" "$T/again.log" && fail "resume of a finished bench ran trials: $(cat "$T/again.log")"
+cp "$T/whole/table.csv" "$T/table.before"
+"$BENCH" report --out "$T/whole" > "$T/report.log" 2>&1 || fail "report exit $?"
+cmp "$T/table.before" "$T/whole/table.csv" && echo "ok   report remakes the same table.csv" || fail "report changed table.csv"
+if /usr/bin/python3 -c "import matplotlib" 2> /dev/null; then
+  for p in mini_progress mini_time_distance mini_runtime; do
+    [[ -s "$T/whole/plots/$p.png" ]] || fail "no plots/$p.png: $(cat "$T/report.log")"
+  done
+  echo "ok   plots"
+else
+  grep -q "no plots" "$T/report.log" && echo "ok   no matplotlib: a note" || fail "no note without matplotlib"
+fi
+
+# SIGINT while the first trials run.
+"$BENCH" "${COMMON[@]}" --jobs 2 --out "$T/int" > "$T/int.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 300); do compgen -G "$T/int/logs/mini/oto/seed-*.log" > /dev/null && break; sleep 0.1; done
+"$BENCH" "${COMMON[@]}" --jobs 2 --out "$T/int" --resume > "$T/int2.log" 2>&1; rc=$?
+[[ $rc -eq 2 ]] && grep -q "another oto_bench is running" "$T/int2.log" \
+  && echo "ok   a second bench in the same folder: refused" || fail "second bench in a busy folder: exit $rc $(cat "$T/int2.log")"
+kill -INT "$pid"
+wait "$pid"; rc=$?
+[[ $rc -eq 130 ]] && echo "ok   SIGINT: exit 130" || fail "SIGINT: exit $rc (want 130)"
+pgrep -f -- "--out $T/int/" > /dev/null && fail "children still running after SIGINT"
+
+# The cap: at 0.5 x oto's time tare stops early (">" in table.md). Shards
+# cannot know the cap: merge leaves tare out, --resume runs it capped.
+CAP=(--worlds mini --methods tare,oto --trials 1 --cap-factor 0.5 --no-render --cache-dir "$T/cache" --no-plots)
+"$BENCH" "${CAP[@]}" --jobs 2 --out "$T/cap" > "$T/cap.log" 2>&1 || { fail "capped bench exit $?"; cat "$T/cap.log"; }
+grep -q "^mini,tare,1,.*,1,0,[0-9.]*$" "$T/cap/table.csv" || fail "tare did not hit the cap: $(cat "$T/cap/table.csv")"
+grep -q "| mini | tare | 1 | >" "$T/cap/table.md" && echo "ok   cap: tare shows as '>'" || fail "table.md lacks '>' for the capped tare"
+for k in 1 2; do "$BENCH" "${CAP[@]}" --shard "$k/2" --out "$T/cap-$k" > /dev/null 2>&1 || fail "cap shard $k"; done
+"$BENCH" merge --out "$T/cap-merged" "$T/cap-1" "$T/cap-2" --no-plots > "$T/cap-merge.log" 2>&1; rc=$?
+[[ $rc -eq 1 ]] || fail "merge with a trial past the cap: exit $rc (want 1)"
+[[ -e "$T/cap-merged/mini/tare/seed-1" ]] && fail "merge took tare past the cap"
+"$BENCH" --resume --out "$T/cap-merged" --jobs 2 --no-plots > "$T/cap-resume.log" 2>&1 || fail "resume after merge: exit $?"
+cmp "$T/cap/table.csv" "$T/cap-merged/table.csv" && echo "ok   cap: shards + merge + resume = whole" || fail "capped tables differ"
+
+[[ $fails -eq 0 ]] && echo "bench: whole = shards merged = killed + resumed; cap applied" || echo "$fails failures"
+exit $((fails > 0))
