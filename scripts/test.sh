@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Sets up (packages + build) and runs every test with ctest.
+# Sets up (packages + build), runs every test with ctest, then the regression
+# run against tests/regression/baseline.json (scripts/regression.sh).
 #   scripts/test.sh              Release build in build/
 #   scripts/test.sh --sanitize   AddressSanitizer + UBSan build in build-sanitize/
 set -euo pipefail
@@ -13,4 +14,5 @@ if [[ "${1:-}" == "--sanitize" ]]; then
 else
   scripts/setup.sh
   ctest --test-dir build --output-on-failure -j"$(nproc)"
+  scripts/regression.sh build
 fi
