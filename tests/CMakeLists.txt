@@ -27,6 +27,7 @@ oto_planner_test(test_enclosed_region planner/test_enclosed_region.cpp)
 oto_planner_test(test_viewpoint_evaluation planner/test_viewpoint_evaluation.cpp)
 oto_planner_test(test_viewpoint_refinement planner/test_viewpoint_refinement.cpp)
 oto_planner_test(test_frontier_inspection planner/test_frontier_inspection.cpp)
+oto_planner_test(test_escape planner/test_escape.cpp)
 
 oto_test(test_raycaster sim/test_raycaster.cpp)
 oto_test(test_lidar sim/test_lidar.cpp)

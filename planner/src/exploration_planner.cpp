@@ -66,6 +66,12 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
         return m;
       }()),
       trav_(map_, config.traversability),
+      escape_trav_(map_,
+                   [&] {
+                     TraversabilityMap::Config t = config.traversability;
+                     t.safety_margin_m = std::min(t.safety_margin_m, kEscapeMargin_m);
+                     return t;
+                   }()),
       search_(trav_),
       coverage_(map_, config.coverage),
       subspaces_(config.map.bounds_W, config.subspaces),
@@ -204,6 +210,24 @@ Path ExplorationPlanner::smooth(const std::vector<size_t>& cells) const {
   });
 }
 
+std::optional<Path> ExplorationPlanner::escape_path(const Eigen::Vector3d& robot_W) {
+  escape_trav_.invalidate();
+  const auto start = escape_trav_.floor_near(robot_W + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0);
+  if (!start) return std::nullopt;
+  const DistanceField field(escape_trav_, *start, 15.0);
+  for (size_t cell : field.reached_by_distance()) {
+    if (!trav_.is_traversable(cell) || !trav_.on_ground_of_size(cell, kMainGroundCells)) continue;
+    const auto grid = field.path_to(cell);
+    if (!grid) return std::nullopt;
+    // Not smoothed: string pulling keeps the normal clearance, which the way
+    // out does not have.
+    Path path;
+    for (size_t c : grid->cells) path.waypoints_W.push_back(escape_trav_.base_W(c));
+    return path;
+  }
+  return std::nullopt;
+}
+
 std::optional<Path> ExplorationPlanner::path_through(const std::vector<size_t>& floor_cells) {
   Path path;
   for (size_t k = 1; k < floor_cells.size(); ++k) {
@@ -242,6 +266,15 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   t0 = Clock::now();
   const double reach = 1.5 * config_.viewpoints.horizon_size_m;
   const DistanceField robot_field(trav_, *robot_floor, reach);
+  if (robot_field.num_reached() < kPocketCells) {
+    if (auto out = escape_path(base)) {
+      committed_goal_.reset();
+      result.path = std::move(*out);
+      result.mode = "escape";
+      result.times.total_ms = ms_since(t_start);
+      return result;
+    }
+  }
   LocalViewpoints local = build_viewpoints(trav_, coverage_, frontiers_, robot_field, base, config_.viewpoints);
   result.viewpoint_candidates = local.num_candidates;
   result.target_blocks = local.targets.size();

@@ -117,6 +117,17 @@ std::optional<double> DistanceField::distance_m(size_t cell) const {
   return it->second;
 }
 
+std::vector<size_t> DistanceField::reached_by_distance() const {
+  std::vector<std::pair<double, size_t>> by;
+  by.reserve(dist_.size());
+  for (const auto& [cell, d] : dist_) by.emplace_back(d, cell);
+  std::sort(by.begin(), by.end());
+  std::vector<size_t> out;
+  out.reserve(by.size());
+  for (const auto& [d, cell] : by) out.push_back(cell);
+  return out;
+}
+
 std::optional<GridPath> DistanceField::path_to(size_t cell) const {
   const auto d = distance_m(cell);
   if (!d) return std::nullopt;

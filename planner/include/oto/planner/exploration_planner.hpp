@@ -116,11 +116,19 @@ class ExplorationPlanner {
   std::vector<ViewpointCosts> evaluate(const LocalViewpoints& local, const Pose2_5& robot, double t_s,
                                        PlanResult& result);
   std::optional<Path> path_through(const std::vector<size_t>& floor_cells);
+  // The robot's floor component shrank to a pocket (the map refined the
+  // obstacles it drove between: cars of a parking bay): a way out to the
+  // main ground with the bare footprint clearance, if there is one.
+  std::optional<Path> escape_path(const Eigen::Vector3d& robot_W);
   Path smooth(const std::vector<size_t>& cells) const;
 
   ExplorationConfig config_;
   OccupancyMap map_;
   TraversabilityMap trav_;
+  TraversabilityMap escape_trav_;  // trav_ with the safety margin cut to kEscapeMargin_m
+  static constexpr double kEscapeMargin_m = 0.03;
+  static constexpr size_t kPocketCells = 100;       // 9 m²: the robot's component is a pocket
+  static constexpr size_t kMainGroundCells = 2000;  // 180 m²: where an escape leads
   PathSearch search_;
   SurfaceCoverage coverage_;
   Subspaces subspaces_;

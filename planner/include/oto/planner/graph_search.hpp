@@ -55,6 +55,8 @@ class DistanceField {
   // Path from the source to a reached cell.
   std::optional<GridPath> path_to(size_t cell) const;
   size_t num_reached() const { return dist_.size(); }
+  // Reached cells by distance (ties by index): deterministic whatever the hashing.
+  std::vector<size_t> reached_by_distance() const;
   size_t source() const { return source_; }
 
  private:
