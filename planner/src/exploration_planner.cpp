@@ -70,6 +70,7 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
                    [&] {
                      TraversabilityMap::Config t = config.traversability;
                      t.safety_margin_m = std::min(t.safety_margin_m, kEscapeMargin_m);
+                     t.require_support = false;
                      return t;
                    }()),
       search_(trav_),

@@ -145,7 +145,7 @@ double TraversabilityMap::compute_clearance(size_t cell) const {
       nearest = std::min(nearest, dist);
     }
   }
-  if (!supported(cell)) return 0.0;
+  if (config_.require_support && !supported(cell)) return 0.0;
   return std::max(nearest, 0.01);  // traversable cells never read as 0
 }
 

@@ -9,14 +9,16 @@
 #include "analytic_scans.hpp"
 #include "map_fixtures.hpp"
 #include "oto/planner/exploration_planner.hpp"
-#include "oto/planner/graph_search.hpp"
 
 namespace oto::planner {
 namespace {
 
 TEST(ExplorationPlanner, EscapesAPocketTheMapClosedAroundIt) {
-  // Bay along +x, closed at x = 6: 1.0 m wide inside (centre clearance
-  // 0.5 m >= 0.45), 0.8 m at the mouth x in [0, 1] (0.4 m < 0.45, > 0.33).
+  // Bay along +x, closed at x = 6: 1.4 m wide inside, 1.1 m at the mouth
+  // x in [0, 1]. With the grid's columns 0.15 m off the axis, the mouth
+  // leaves 0.40 m from column centre to car (< 0.45 hard clearance, > 0.33
+  // = footprint + 3 cm), and its side cells hold the cars' faces, so the
+  // normal map's "floor all round" rule closes it too.
   testing::AnalyticWorld w;
   auto box = [&](double x0, double y0, double x1, double y1) {
     w.boxes.emplace_back(Eigen::Vector3d(x0, y0, 0), Eigen::Vector3d(x1, y1, 1.2));
@@ -34,36 +36,13 @@ TEST(ExplorationPlanner, EscapesAPocketTheMapClosedAroundIt) {
     for (double y : {-6.0, 0.0, 6.0}) planner.add_scan(testing::lidar_scan(w, {x, y, 0.75}));
   // The robot drove in (its footprint marks the floor it crossed).
   for (double x : {3.0, 4.5}) planner.add_scan(testing::lidar_scan(w, {x, 0.0, 0.75}));
-  {
-    const auto& tr = planner.traversability();
-    for (double x = 1.5; x <= 5.6; x += 0.3) {
-      const auto c = planner.map().index_W(Eigen::Vector3d(x, 0.0, 0.0));
-      std::printf("x %.1f state %d floor %d trav %d clr %.2f\n", x, (int)planner.map().state(*c), (int)tr.is_floor(*c), (int)tr.is_traversable(*c), tr.clearance_m(*c));
-    }
-  }
-  {
-    TraversabilityMap::Config tc; tc.safety_margin_m = 0.03;
-    TraversabilityMap et(planner.map(), tc);
-    for (double x = -1.5; x <= 1.6; x += 0.3) {
-      const auto c = planner.map().index_W(Eigen::Vector3d(x, 0.1, 0.0));
-      std::printf("E x %.1f floor %d trav %d clr %.2f\n", x, (int)et.is_floor(*c), (int)et.is_traversable(*c), et.clearance_m(*c));
-    }
-    for (double z : {0.0, 0.3, 0.6, 0.9, 1.2}) {
-      std::printf("z %.1f:", z);
-      for (double x = -0.6; x <= 1.6; x += 0.3) std::printf(" %d", (int)planner.map().state(Eigen::Vector3d(x, 0.1, z)));
-      std::printf("\n");
-    }
-    const auto c = planner.map().index_W(Eigen::Vector3d(4.5, 0.0, 0.0));
-    DistanceField f(et, *c, 15.0);
-    size_t out = 0; for (size_t k : f.reached_by_distance()) out += planner.map().center_W(k).x() < 0;
-    std::printf("reached %zu outside %zu\n", f.num_reached(), out);
-  }
   const PlanResult r = planner.plan(robot, 0.0);
   ASSERT_EQ(r.mode, "escape");
   ASSERT_GE(r.path.waypoints_W.size(), 2u);
   EXPECT_LT((r.path.waypoints_W.front() - robot.position_W).head<2>().norm(), 0.5);
   EXPECT_LT(r.path.waypoints_W.back().x(), 0.0);  // out of the bay
-  for (const auto& p : r.path.waypoints_W) EXPECT_LT(std::abs(p.y()), 0.1 + (p.x() > 0 ? 0.0 : 10.0));
+  for (const auto& p : r.path.waypoints_W)
+    if (p.x() > 0.0) EXPECT_LT(std::abs(p.y()), 0.2);  // down the middle columns
 }
 
 }  // namespace

@@ -32,6 +32,10 @@ class TraversabilityMap {
     double proximity_cost = 2.0;      // extra step cost (x distance) at the hard margin, 0 at comfort
     int max_step_cells = 1;
     double floor_fill_m = 3.0;        // unseen floor is filled between known floor this close
+    // Every 8-neighbour must be floor (keeps the robot off wall tops and deck
+    // edges). Off only for escaping a pocket: a gap the body fits through with
+    // less than a cell to spare each side has walls in the neighbour cells.
+    bool require_support = true;
     void validate() const;
   };
 
