@@ -31,6 +31,21 @@ class JsonParser {
       ++pos_;
   }
 
+  // Skips space, then consumes c if it is next.
+  bool take(char c) {
+    skip_space();
+    if (pos_ >= text_.size() || text_[pos_] != c) return false;
+    ++pos_;
+    return true;
+  }
+
+  // After an item of an object or array: true on ',', false on `close`.
+  bool more_items(char close) {
+    if (take(',')) return true;
+    if (take(close)) return false;
+    fail(std::string("expected ',' or '") + close + "'");
+  }
+
   bool consume(const char* word) {
     const std::string w(word);
     if (text_.compare(pos_, w.size(), w) != 0) return false;
@@ -47,52 +62,24 @@ class JsonParser {
     if (c == '{') {
       v.type_ = Json::Type::kObject;
       ++pos_;
-      skip_space();
-      if (pos_ < text_.size() && text_[pos_] == '}') {
-        ++pos_;
-        return v;
-      }
-      for (;;) {
+      if (take('}')) return v;
+      do {
         skip_space();
         if (pos_ >= text_.size() || text_[pos_] != '"') fail("expected a key");
         v.keys_.push_back(parse_string());
-        skip_space();
-        if (pos_ >= text_.size() || text_[pos_] != ':') fail("expected ':'");
-        ++pos_;
+        if (!take(':')) fail("expected ':'");
         v.items_.push_back(parse_value(depth + 1));
-        skip_space();
-        if (pos_ < text_.size() && text_[pos_] == ',') {
-          ++pos_;
-          continue;
-        }
-        if (pos_ < text_.size() && text_[pos_] == '}') {
-          ++pos_;
-          return v;
-        }
-        fail("expected ',' or '}'");
-      }
+      } while (more_items('}'));
+      return v;
     }
     if (c == '[') {
       v.type_ = Json::Type::kArray;
       ++pos_;
-      skip_space();
-      if (pos_ < text_.size() && text_[pos_] == ']') {
-        ++pos_;
-        return v;
-      }
-      for (;;) {
+      if (take(']')) return v;
+      do {
         v.items_.push_back(parse_value(depth + 1));
-        skip_space();
-        if (pos_ < text_.size() && text_[pos_] == ',') {
-          ++pos_;
-          continue;
-        }
-        if (pos_ < text_.size() && text_[pos_] == ']') {
-          ++pos_;
-          return v;
-        }
-        fail("expected ',' or ']'");
-      }
+      } while (more_items(']'));
+      return v;
     }
     if (c == '"') {
       v.type_ = Json::Type::kString;
