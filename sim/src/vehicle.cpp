@@ -135,13 +135,16 @@ void Vehicle::advance_projection(Track& t) const {
     const double u = project(p, xy(w[t.segment]), xy(w[t.segment + 1]));
     // Move on when past the segment's end, close to its end vertex (a path
     // that reverses onto itself would otherwise keep the carrot flipping
-    // around that vertex), or when the next segment is strictly closer (never
-    // jump over a stretch that doubles back).
-    const double reach = turn_at(w, t.segment + 1) > config_.full_speed_heading_error_rad
-                             ? kCornerReach_m
-                             : 0.5 * config_.lookahead_m;
+    // around that vertex), or, at a gentle vertex, when the next segment is
+    // strictly closer (never jump over a stretch that doubles back). A sharp
+    // vertex is driven to: the legs of a reversal lie on one line, so the
+    // return leg can be a few mm nearer long before the vertex, and taking it
+    // there means turning round at speed.
+    const bool sharp = turn_at(w, t.segment + 1) > config_.full_speed_heading_error_rad;
+    const double reach = sharp ? kCornerReach_m : 0.5 * config_.lookahead_m;
     const bool near_end = (xy(w[t.segment + 1]) - p).norm() < reach;
-    if (u >= 1.0 || near_end || dist(t.segment + 1) < dist(t.segment) - 1e-9) {
+    const bool next_closer = !sharp && dist(t.segment + 1) < dist(t.segment) - 1e-9;
+    if (u >= 1.0 || near_end || next_closer) {
       ++t.segment;
     } else {
       break;

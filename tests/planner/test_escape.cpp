@@ -41,8 +41,11 @@ TEST(ExplorationPlanner, EscapesAPocketTheMapClosedAroundIt) {
   ASSERT_GE(r.path.waypoints_W.size(), 2u);
   EXPECT_LT((r.path.waypoints_W.front() - robot.position_W).head<2>().norm(), 0.5);
   EXPECT_LT(r.path.waypoints_W.back().x(), 0.0);  // out of the bay
-  for (const auto& p : r.path.waypoints_W)
-    if (p.x() > 0.0) EXPECT_LT(std::abs(p.y()), 0.2);  // down the middle columns
+  for (const auto& p : r.path.waypoints_W) {
+    if (p.x() > 0.0) {
+      EXPECT_LT(std::abs(p.y()), 0.2);  // down the middle columns
+    }
+  }
 }
 
 }  // namespace

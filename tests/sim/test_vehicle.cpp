@@ -199,5 +199,42 @@ TEST(Vehicle, SharpNewPathWaitsWhileBrakingOnTheOldOne) {
   EXPECT_EQ(v.refused_steps(), 0);
 }
 
+
+TEST(Vehicle, ReversalOnACollinearPathWaitsForItsVertex) {
+  // Garage tare seed 1 at t = 705.9 s: a path ran 2.1 m ahead along the
+  // vehicle's line and came back along it. Its return leg, on the line the
+  // vehicle had drifted onto, was a few millimetres nearer than the leg the
+  // vehicle was on, so the follower skipped to it 1.2 m early and turned
+  // round at 2 m/s, swinging half a metre sideways into a car. A reversal is
+  // a sharp corner: the vehicle drives to its vertex, slowed, and turns there.
+  const TriangleMesh m = open_floor();
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  const VehicleConfig cfg;
+  // It comes in at full speed, heading 3 degrees left of the new path.
+  Vehicle v(cfg, terrain, Pose2_5{{0.55, -10, 0}, std::numbers::pi / 2 + 0.052});
+  v.set_path(path_of({{0.03, 0, 0}, {-0.5, 10, 0}}));
+  while (v.state().pose.position_W.y() < 0.0) v.step(kDt);
+  ASSERT_GT(v.state().speed_mps, 1.9);
+  v.set_path(path_of({{0.0, 2.1, 0}, {0.0, -6, 0}}));
+  double max_y = -10, max_abs_x = 0, y_at_turn = 0;
+  bool turned = false;
+  for (int i = 0; i < 5000 && v.has_path(); ++i) {
+    v.step(kDt);
+    const Eigen::Vector3d p = v.state().pose.position_W;
+    max_y = std::max(max_y, p.y());
+    max_abs_x = std::max(max_abs_x, std::abs(p.x()));
+    if (!turned && std::abs(std::remainder(v.state().pose.yaw_rad - std::numbers::pi / 2, 2 * std::numbers::pi)) > 0.3) {
+      turned = true;
+      y_at_turn = p.y();
+    }
+  }
+  EXPECT_FALSE(v.has_path());
+  EXPECT_GT(max_y, 2.1 - 0.15);       // got to the vertex
+  EXPECT_GT(y_at_turn, 2.1 - 0.3);    // and only turned there
+  EXPECT_LT(max_abs_x, 0.15);         // no swing sideways
+  EXPECT_NEAR(v.state().pose.position_W.y(), -6.0, 0.3);
+}
+
 }  // namespace
 }  // namespace oto::sim
