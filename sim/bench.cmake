@@ -14,6 +14,7 @@ add_executable(oto_bench
   apps/bench_merge.cpp
   apps/bench_report.cpp
   apps/bench_check.cpp
+  apps/bench_runlog.cpp
 )
 target_compile_definitions(oto_bench PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(oto_bench PRIVATE oto_warnings)

@@ -14,6 +14,7 @@
 #include "bench_common.hpp"
 #include "bench_layout.hpp"
 #include "bench_process.hpp"
+#include "bench_runlog.hpp"
 #include "bench_spec.hpp"
 
 namespace oto::bench {
@@ -352,6 +353,7 @@ ReportCounts write_report(const fs::path& out, const fs::path& paper_csv) {
         left_out;
   if (!missing.empty()) md += "\n## Not finished\n\n" + missing;
   md += "\n## Against the paper\n\n" + comparison(groups, paper_csv);
+  md += runlog_section(out);
 
   write_text_atomic(out / "table.csv", csv);
   write_text_atomic(out / "timing.csv", timing);

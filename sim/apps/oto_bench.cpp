@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -30,6 +31,7 @@
 #include "bench_process.hpp"
 #include "bench_report.hpp"
 #include "bench_run.hpp"
+#include "bench_runlog.hpp"
 #include "bench_spec.hpp"
 
 #ifndef OTO_SOURCE_DIR
@@ -66,6 +68,7 @@ struct Args {
   int jobs = 1;
   bool resume = false, plots = true;
   fs::path out, oto_explore, baseline, repo = OTO_SOURCE_DIR;
+  std::string command_line;  // for DIR/runs.md
   CheckLimits limits;
 };
 
@@ -319,7 +322,19 @@ int run_command(const Args& a) {
   options.jobs = a.jobs;
   options.resume = a.resume;
   options.caps_from = a.caps_from;
-  const int rc = run_bench(spec, worlds, variants, options);
+  append_run_start(a.out, this_machine(), repository_commit(a.repo), a.command_line);
+  const auto started = std::chrono::steady_clock::now();
+  const auto wall_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  int rc = 2;
+  try {
+    rc = run_bench(spec, worlds, variants, options);
+  } catch (...) {
+    append_run_end(a.out, wall_s(), 2);  // e.g. another oto_bench holds the folder
+    throw;
+  }
+  append_run_end(a.out, wall_s(), rc);
   if (rc >= 128) return rc;  // interrupted: the finished trials stay, no report
   if (spec.shard) {
     std::printf(
@@ -348,6 +363,7 @@ int main_body(const Args& a) {
         throw UsageError("merge: no such shard folder '" + d.string() + "'");
     ensure_writable(a.out);
     const MergeCounts c = merge_shards(a.out, a.shards);
+    merge_runlogs(a.out, a.shards);
     std::printf(
         "oto_bench merge: %zu trials from %zu folders into %s (%zu already there, %zu duplicates, "
         "%zu not merged: ran past the cap)\n",
@@ -371,5 +387,12 @@ int main_body(const Args& a) {
 
 int main(int argc, char** argv) {
   return apps::guarded_main<InputError>("oto_bench", "",
-                                        [&] { return main_body(parse(argc, argv)); });
+                                        [&] {
+                                          Args a = parse(argc, argv);
+                                          for (int i = 0; i < argc; ++i) {
+                                            if (i > 0) a.command_line += ' ';
+                                            a.command_line += argv[i];
+                                          }
+                                          return main_body(a);
+                                        });
 }

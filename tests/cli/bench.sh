@@ -53,6 +53,14 @@ echo junk > "$T/killed/mini/tare/seed-2/metrics.csv"
 "$BENCH" "${COMMON[@]}" --jobs 2 --out "$T/killed" --resume > "$T/resume.log" 2>&1 || { fail "resume exit $?"; cat "$T/resume.log"; }
 compgen -G "$T/killed/mini/*/seed-*.partial-*" > /dev/null && fail "stale staging folder not removed"
 cmp "$T/whole/table.csv" "$T/killed/table.csv" && echo "ok   killed + --resume: same table.csv" || fail "resumed table.csv differs"
+# runs.md keeps one entry per run: killed, refused (no --resume), resumed.
+[[ $(grep -c "^## Run started" "$T/killed/runs.md") -eq 3 ]] || fail "runs.md should hold 3 runs: $(cat "$T/killed/runs.md")"
+for how in "interrupted, exit 143" "refused to start, exit 2" "every trial finished, exit 0"; do
+  grep -q "($how)" "$T/killed/runs.md" || fail "runs.md lacks '$how'"
+done
+grep -q "^- repository commit: " "$T/killed/runs.md" && grep -q "^- CPU: .*logical cores" "$T/killed/runs.md" || fail "runs.md lacks commit or CPU"
+grep -q "Machines and code" "$T/killed/table.md" || fail "table.md lacks the runs section"
+[[ $(grep -c "^# Shard" "$T/merged/runs.md") -eq 2 ]] && echo "ok   runs.md: one entry per run, shards' logs merged" || fail "merged runs.md should hold 2 shards"
 # --resume of a finished bench runs nothing and gives the same table; report remakes it.
 "$BENCH" --resume --out "$T/whole" --no-plots > "$T/again.log" 2>&1 || fail "resume of a finished bench: exit $?"
 grep -q "\[" "$T/again.log" && fail "resume of a finished bench ran trials: $(cat "$T/again.log")"
