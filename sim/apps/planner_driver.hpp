@@ -1,8 +1,9 @@
 #pragma once
 // Where the simulator and the planner meet: a sim::Driver that feeds scans to
-// an ExplorationPlanner and hands its paths to the vehicle, recording the
-// planner's own per-cycle timings.
+// a planner (TARE/OTO's ExplorationPlanner or a baseline) and hands its paths
+// to the vehicle, recording the planner's own per-cycle timings.
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -25,12 +26,14 @@ struct CycleRecord {
 
 class PlannerDriver : public sim::Driver {
  public:
-  PlannerDriver(const planner::ExplorationConfig& config, const Pose2_5& start) : planner_(config, start) {}
+  explicit PlannerDriver(std::unique_ptr<planner::Planner> planner) : planner_(std::move(planner)) {}
+  PlannerDriver(const planner::ExplorationConfig& config, const Pose2_5& start)
+      : PlannerDriver(std::make_unique<planner::ExplorationPlanner>(config, start)) {}
 
-  void on_scan(const Scan& scan, const sim::VehicleState&) override { planner_.add_scan(scan); }
+  void on_scan(const Scan& scan, const sim::VehicleState&) override { planner_->add_scan(scan); }
 
   sim::DriverCommand plan(const sim::DriverInput& in) override {
-    const planner::PlanResult r = planner_.plan(in.vehicle.pose, in.t_s);
+    const planner::PlanResult r = planner_->plan(in.vehicle.pose, in.t_s);
     cycles_.push_back({in.t_s, r.times, r.frontier_cells, r.viewpoint_candidates, r.selected_viewpoints,
                        r.exploring_subspaces, r.target_blocks, r.target_weight, r.tour_gain, r.searches,
                        r.search_expansions, r.mode, r.frontier_mismatches, r.enclosed, r.active_regions,
@@ -43,10 +46,10 @@ class PlannerDriver : public sim::Driver {
   }
 
   const std::vector<CycleRecord>& cycles() const { return cycles_; }
-  const planner::ExplorationPlanner& planner() const { return planner_; }
+  const planner::Planner& planner() const { return *planner_; }
 
  private:
-  planner::ExplorationPlanner planner_;
+  std::unique_ptr<planner::Planner> planner_;
   std::vector<CycleRecord> cycles_;
 };
 

@@ -18,6 +18,7 @@
 #include "oto/planner/frontier_tracker.hpp"
 #include "oto/planner/graph_search.hpp"
 #include "oto/planner/occupancy_map.hpp"
+#include "oto/planner/planner.hpp"
 #include "oto/planner/roadmap.hpp"
 #include "oto/planner/subspaces.hpp"
 #include "oto/planner/surface_coverage.hpp"
@@ -68,43 +69,14 @@ struct ExplorationConfig {
   void validate() const;
 };
 
-enum class PlanStatus { kExploring, kDone, kStuck };
-
-struct StageTimes {
-  double frontiers_ms = 0, viewpoints_ms = 0, selection_ms = 0, global_ms = 0, paths_ms = 0, total_ms = 0;
-  double frontier_update_ms = 0;  // detecting the window's frontiers (selective or full), in frontiers_ms
-  double full_frontier_ms = -1;   // the full window detector, timed aside; -1: not measured
-  double enclosed_ms = 0, refinement_ms = 0;  // OTO stages, in selection_ms
-};
-
-struct PlanResult {
-  PlanStatus status = PlanStatus::kExploring;
-  Path path;                 // empty: keep going / stop
-  StageTimes times;
-  size_t frontier_cells = 0;
-  size_t viewpoint_candidates = 0;
-  size_t selected_viewpoints = 0;
-  size_t exploring_subspaces = 0;
-  size_t unreachable_subspaces = 0;  // set when stuck
-  size_t target_blocks = 0;
-  double target_weight = 0;    // uncovered surface + frontier cells in the horizon
-  double tour_gain = 0;
-  size_t searches = 0, search_expansions = 0;  // A* work this cycle
-  size_t frontier_mismatches = 0;  // measured: cells where the selective set and the full detector differ
-  bool enclosed = false;           // an enclosed sub-region was detected around the robot this cycle
-  size_t active_regions = 0;       // enclosed boxes steering c_r this cycle
-  size_t refined_clusters = 0;
-  std::string mode;          // "local", "global", "done", "stuck"
-};
-
-class ExplorationPlanner {
+class ExplorationPlanner : public Planner {
  public:
   ExplorationPlanner(const ExplorationConfig& config, const Pose2_5& start);
 
-  void add_scan(const Scan& scan);
-  PlanResult plan(const Pose2_5& robot, double t_s);
+  void add_scan(const Scan& scan) override;
+  PlanResult plan(const Pose2_5& robot, double t_s) override;
 
-  const OccupancyMap& map() const { return map_; }
+  const OccupancyMap& map() const override { return map_; }
   const TraversabilityMap& traversability() const { return trav_; }
   const Subspaces& subspaces() const { return subspaces_; }
   const std::vector<size_t>& frontier_cells() const { return frontiers_; }
