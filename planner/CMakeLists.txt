@@ -29,6 +29,13 @@ add_library(oto_planner
   src/enclosed_region.cpp
   src/viewpoint_evaluation.cpp
   src/viewpoint_refinement.cpp
+  src/volumetric_gain.cpp
+  src/ground_sampler.cpp
+  src/ground_edges.cpp
+  src/ground_path.cpp
+  src/nbvp.cpp
+  src/ground_graph.cpp
+  src/gbp.cpp
 )
 target_include_directories(oto_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(oto_planner SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})

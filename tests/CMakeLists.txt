@@ -28,6 +28,9 @@ oto_planner_test(test_viewpoint_evaluation planner/test_viewpoint_evaluation.cpp
 oto_planner_test(test_viewpoint_refinement planner/test_viewpoint_refinement.cpp)
 oto_planner_test(test_frontier_inspection planner/test_frontier_inspection.cpp)
 oto_planner_test(test_escape planner/test_escape.cpp)
+oto_planner_test(test_volumetric_gain planner/test_volumetric_gain.cpp)
+oto_planner_test(test_nbvp planner/test_nbvp.cpp)
+oto_planner_test(test_gbp planner/test_gbp.cpp)
 
 oto_test(test_raycaster sim/test_raycaster.cpp)
 oto_test(test_lidar sim/test_lidar.cpp)
@@ -78,3 +81,9 @@ add_test(NAME cli_bench_args COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_args.
 add_test(NAME cli_bench_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_check.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_bench COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_bench PROPERTIES TIMEOUT 1500)
+
+# The baselines NBVP and GBP in closed loop on mini.
+add_executable(test_baselines_mini scenario/test_baselines_mini.cpp)
+target_link_libraries(test_baselines_mini PRIVATE oto_app_config oto_sim oto_planner GTest::gtest_main oto_warnings)
+target_compile_definitions(test_baselines_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_baselines_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

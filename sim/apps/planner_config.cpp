@@ -118,8 +118,9 @@ void read_oto(const Section& s, planner::OtoConfig& c) {
 }
 
 void read_section(const Section& s, planner::ExplorationConfig& c) {
+  // nbvp and gbp: the baselines' own parameters, read by their loaders.
   s.allow_only({"map", "traversability", "viewpoints", "coverage", "selection", "subspaces", "frontier_window_m",
-                "frontier_cluster_min_cells", "local_tour_kicks", "oto"});
+                "frontier_cluster_min_cells", "local_tour_kicks", "oto", "nbvp", "gbp"});
   if (s.has("oto")) read_oto(s.section("oto"), c.oto);
   if (s.has("map")) read_map(s.section("map"), c.map);
   if (s.has("traversability")) read_traversability(s.section("traversability"), c.traversability);
@@ -133,7 +134,86 @@ void read_section(const Section& s, planner::ExplorationConfig& c) {
   validate_in(s, c);
 }
 
+void read_nbvp(const Section& s, planner::NbvpPlanner::Config& c) {
+  s.allow_only({"gain_range_m", "max_edge_m", "degressive_coeff_per_m", "initial_nodes", "cutoff_nodes",
+                "max_failures_per_node", "zero_gain_m3", "done_after_cycles", "execute_length_m",
+                "sample_half_extent_m"});
+  s.maybe("max_edge_m", c.max_edge_m);
+  s.maybe("degressive_coeff_per_m", c.degressive_coeff_per_m);
+  s.maybe("initial_nodes", c.initial_nodes);
+  s.maybe("cutoff_nodes", c.cutoff_nodes);
+  s.maybe("max_failures_per_node", c.max_failures_per_node);
+  s.maybe("zero_gain_m3", c.zero_gain_m3);
+  s.maybe("done_after_cycles", c.done_after_cycles);
+  s.maybe("execute_length_m", c.execute_length_m);
+  s.maybe("sample_half_extent_m", c.sample_half_extent_m);
+  validate_in(s, c);
+}
+
+void read_gbp(const Section& s, planner::GbpPlanner::Config& c) {
+  s.allow_only({"gain_range_m", "local_half_extent_xy_m", "local_half_extent_z_m", "max_edge_m",
+                "neighbour_radius_m", "max_vertices", "max_samples", "length_penalty_per_m",
+                "direction_penalty_per_m", "execute_length_m", "frontier_unknown_fraction", "zero_gain_m3",
+                "frontier_spacing_m", "max_new_frontiers", "trajectory_spacing_m", "replan_remaining_m"});
+  double xy = c.local_half_extent_m.x();
+  s.maybe("local_half_extent_xy_m", xy);
+  c.local_half_extent_m.x() = c.local_half_extent_m.y() = xy;
+  s.maybe("local_half_extent_z_m", c.local_half_extent_m.z());
+  s.maybe("max_edge_m", c.max_edge_m);
+  s.maybe("neighbour_radius_m", c.neighbour_radius_m);
+  s.maybe("max_vertices", c.max_vertices);
+  s.maybe("max_samples", c.max_samples);
+  s.maybe("length_penalty_per_m", c.length_penalty_per_m);
+  s.maybe("direction_penalty_per_m", c.direction_penalty_per_m);
+  s.maybe("execute_length_m", c.execute_length_m);
+  s.maybe("frontier_unknown_fraction", c.frontier_unknown_fraction);
+  s.maybe("zero_gain_m3", c.zero_gain_m3);
+  s.maybe("frontier_spacing_m", c.frontier_spacing_m);
+  s.maybe("max_new_frontiers", c.max_new_frontiers);
+  s.maybe("trajectory_spacing_m", c.trajectory_spacing_m);
+  s.maybe("replan_remaining_m", c.replan_remaining_m);
+  validate_in(s, c);
+}
+
+// The baselines share the TARE planner's map and traversability (the same
+// resolution, clearances and footprint) and take the sensor from the run.
+template <class Config>
+Config baseline_config(const sim::Scenario& scenario, const std::vector<std::filesystem::path>& files,
+                       uint64_t seed, const char* section, void (*read)(const Section&, Config&)) {
+  const planner::ExplorationConfig shared = load_planner_config(scenario, files, seed, "tare");
+  Config c;
+  c.map = shared.map;
+  c.traversability = shared.traversability;
+  const auto& lidar = scenario.config().lidar;
+  c.gain.sensor_height_m = shared.viewpoints.sensor_height_m;
+  c.gain.vertical_fov_half_deg = shared.viewpoints.vertical_fov_half_deg;
+  c.gain.min_range_m = lidar.min_range_m;
+  c.gain.range_m = std::min(c.gain.range_m, lidar.max_range_m);
+  c.seed = seed;
+  for (const auto& file : files) {
+    const Section root(sim::yaml::load_file(file), file.string(), "");
+    if (!root.has("planner") || !root.section("planner").has(section)) continue;
+    const Section s = root.section("planner").section(section);
+    read(s, c);  // allows gain_range_m, which is checked here against the sensor
+    s.maybe("gain_range_m", c.gain.range_m);
+    if (!(c.gain.range_m > c.gain.min_range_m && c.gain.range_m <= lidar.max_range_m))
+      s.fail("gain_range_m", "must be in (the LiDAR's min range, its max_range_m]");
+  }
+  c.validate();
+  return c;
+}
+
 }  // namespace
+
+planner::NbvpPlanner::Config load_nbvp_config(const sim::Scenario& scenario,
+                                              const std::vector<std::filesystem::path>& files, uint64_t seed) {
+  return baseline_config<planner::NbvpPlanner::Config>(scenario, files, seed, "nbvp", read_nbvp);
+}
+
+planner::GbpPlanner::Config load_gbp_config(const sim::Scenario& scenario,
+                                            const std::vector<std::filesystem::path>& files, uint64_t seed) {
+  return baseline_config<planner::GbpPlanner::Config>(scenario, files, seed, "gbp", read_gbp);
+}
 
 planner::ExplorationConfig scene_defaults(bool multi_level) {
   planner::ExplorationConfig c;

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "oto/planner/exploration_planner.hpp"
+#include "oto/planner/gbp.hpp"
+#include "oto/planner/nbvp.hpp"
 #include "oto/sim/scenario.hpp"
 
 namespace oto::apps {
@@ -33,5 +35,13 @@ void apply_planner_sections(const std::vector<std::filesystem::path>& files, pla
 planner::ExplorationConfig load_planner_config(const sim::Scenario& scenario,
                                                const std::vector<std::filesystem::path>& files, uint64_t seed,
                                                const std::string& method = "tare");
+
+// The baselines (methods nbvp, gbp): the TARE planner's map and
+// traversability for the scene, the run's sensor, then the `planner: nbvp:`
+// or `planner: gbp:` sections of the files. Errors as load_planner_config.
+planner::NbvpPlanner::Config load_nbvp_config(const sim::Scenario& scenario,
+                                              const std::vector<std::filesystem::path>& files, uint64_t seed);
+planner::GbpPlanner::Config load_gbp_config(const sim::Scenario& scenario,
+                                            const std::vector<std::filesystem::path>& files, uint64_t seed);
 
 }  // namespace oto::apps

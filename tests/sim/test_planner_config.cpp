@@ -153,5 +153,86 @@ TEST(PlannerConfig, OtoDefaultsAndAblations) {
   }
 }
 
+// The baselines' files write out their defaults, share the TARE planner's map
+// and traversability, take the sensor from the run, and name bad keys.
+class BaselineConfig : public PlannerConfigErrors {
+ protected:
+  static const sim::Scenario& mini() {
+    static const sim::Scenario scenario(std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml",
+                                        sim::RunConfig{});
+    return scenario;
+  }
+  template <class Load>
+  std::string baseline_error(Load load, const std::string& text) {
+    const auto path = write(text);
+    try {
+      load(mini(), std::vector<std::filesystem::path>{path}, 1);
+    } catch (const sim::InputError& e) {
+      EXPECT_EQ(e.file(), path.string());
+      return e.key();
+    }
+    return "";
+  }
+};
+
+TEST_F(BaselineConfig, NbvpFileIsTheDefaults) {
+  const auto d = load_nbvp_config(mini(), {}, 3);
+  const auto f = load_nbvp_config(mini(), {kConfigs / "nbvp.yaml"}, 3);
+  EXPECT_EQ(d.max_edge_m, f.max_edge_m);
+  EXPECT_EQ(d.degressive_coeff_per_m, f.degressive_coeff_per_m);
+  EXPECT_EQ(d.initial_nodes, f.initial_nodes);
+  EXPECT_EQ(d.cutoff_nodes, f.cutoff_nodes);
+  EXPECT_EQ(d.max_failures_per_node, f.max_failures_per_node);
+  EXPECT_EQ(d.zero_gain_m3, f.zero_gain_m3);
+  EXPECT_EQ(d.done_after_cycles, f.done_after_cycles);
+  EXPECT_EQ(d.execute_length_m, f.execute_length_m);
+  EXPECT_EQ(d.sample_half_extent_m, f.sample_half_extent_m);
+  EXPECT_EQ(d.gain.range_m, f.gain.range_m);
+  EXPECT_EQ(d.degressive_coeff_per_m, 0.5);  // the authors' lambda
+  const auto tare = load_planner_config(mini(), {}, 3);
+  EXPECT_EQ(d.map.resolution_m, tare.map.resolution_m);
+  EXPECT_EQ(d.map.bounds_W.min(), tare.map.bounds_W.min());
+  EXPECT_EQ(d.traversability.safety_margin_m, tare.traversability.safety_margin_m);
+  EXPECT_EQ(d.traversability.footprint_radius_m, tare.traversability.footprint_radius_m);
+  EXPECT_EQ(d.gain.sensor_height_m, tare.viewpoints.sensor_height_m);
+  EXPECT_EQ(d.gain.vertical_fov_half_deg, tare.viewpoints.vertical_fov_half_deg);
+  EXPECT_EQ(d.seed, 3u);
+}
+
+TEST_F(BaselineConfig, GbpFileIsTheDefaults) {
+  const auto d = load_gbp_config(mini(), {}, 1);
+  const auto f = load_gbp_config(mini(), {kConfigs / "gbp.yaml"}, 1);
+  EXPECT_EQ(d.local_half_extent_m, f.local_half_extent_m);
+  EXPECT_EQ(d.max_edge_m, f.max_edge_m);
+  EXPECT_EQ(d.neighbour_radius_m, f.neighbour_radius_m);
+  EXPECT_EQ(d.max_vertices, f.max_vertices);
+  EXPECT_EQ(d.max_samples, f.max_samples);
+  EXPECT_EQ(d.length_penalty_per_m, f.length_penalty_per_m);
+  EXPECT_EQ(d.direction_penalty_per_m, f.direction_penalty_per_m);
+  EXPECT_EQ(d.execute_length_m, f.execute_length_m);
+  EXPECT_EQ(d.frontier_unknown_fraction, f.frontier_unknown_fraction);
+  EXPECT_EQ(d.zero_gain_m3, f.zero_gain_m3);
+  EXPECT_EQ(d.frontier_spacing_m, f.frontier_spacing_m);
+  EXPECT_EQ(d.max_new_frontiers, f.max_new_frontiers);
+  EXPECT_EQ(d.trajectory_spacing_m, f.trajectory_spacing_m);
+  EXPECT_EQ(d.replan_remaining_m, f.replan_remaining_m);
+  EXPECT_EQ(d.gain.range_m, f.gain.range_m);
+}
+
+TEST_F(BaselineConfig, BadKeysAreNamed) {
+  EXPECT_EQ(baseline_error(load_nbvp_config, "planner:\n  nbvp:\n    max_edge: 1\n"), "planner.nbvp.max_edge");
+  EXPECT_EQ(baseline_error(load_nbvp_config, "planner:\n  nbvp:\n    cutoff_nodes: 0\n"),
+            "planner.nbvp.cutoff_nodes");
+  // The gain cannot count farther than the LiDAR sees (15 m).
+  EXPECT_EQ(baseline_error(load_nbvp_config, "planner:\n  nbvp:\n    gain_range_m: 20\n"),
+            "planner.nbvp.gain_range_m");
+  EXPECT_EQ(baseline_error(load_nbvp_config, "planner:\n  nbvp:\n    gain_range_m: 12\n"), "");
+  EXPECT_EQ(baseline_error(load_gbp_config, "planner:\n  gbp:\n    max_vertices: -5\n"), "planner.gbp.max_vertices");
+  EXPECT_EQ(baseline_error(load_gbp_config, "planner:\n  gbp:\n    length_penalty_per_m: x\n"),
+            "planner.gbp.length_penalty_per_m");
+  // Shared sections are checked as for TARE.
+  EXPECT_EQ(baseline_error(load_gbp_config, "planner:\n  map:\n    resolution_m: -1\n"), "planner.map.resolution_m");
+}
+
 }  // namespace
 }  // namespace oto::apps

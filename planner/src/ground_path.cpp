@@ -1,0 +1,96 @@
+#include "oto/planner/ground_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "oto/planner/path_smoothing.hpp"
+#include "oto/planner/roadmap.hpp"
+
+namespace oto::planner {
+
+namespace {
+
+// Cells under a point of a straight edge: floor within a cell of its height.
+std::optional<size_t> floor_under(const TraversabilityMap& trav, const Eigen::Vector3d& p_W) {
+  const double res = trav.map().resolution_m();
+  return trav.floor_near(p_W + Eigen::Vector3d(0, 0, res), 2.0 * res, 0.0);
+}
+
+// Smallest obstacle clearance of the floor under the straight segment
+// (sampled every half cell), capped at the comfort clearance; 0 if a point
+// of it is not over traversable floor.
+double clearance_along(const TraversabilityMap& trav, const Eigen::Vector3d& a_W,
+                       const Eigen::Vector3d& b_W) {
+  const double res = trav.map().resolution_m();
+  const int steps = std::max(1, static_cast<int>(std::ceil((b_W - a_W).norm() / (0.5 * res))));
+  double least = trav.comfort_clearance_m();
+  for (int i = 0; i <= steps; ++i) {
+    const auto cell = floor_under(trav, a_W + (b_W - a_W) * (static_cast<double>(i) / steps));
+    if (!cell) return 0.0;
+    least = std::min(least, trav.clearance_m(*cell));
+  }
+  return least;
+}
+
+// Pulls the string over the points: from each kept point, the farthest later
+// point reachable in a straight line with the clearance of the edges it
+// replaces (2 cm of slack for the sampling).
+std::vector<Eigen::Vector3d> pull_string(const TraversabilityMap& trav,
+                                         const std::vector<Eigen::Vector3d>& pts) {
+  std::vector<double> edge(pts.size(), 0.0);  // edge[k]: clearance of the edge k -> k + 1
+  for (size_t k = 0; k + 1 < pts.size(); ++k) edge[k] = clearance_along(trav, pts[k], pts[k + 1]);
+  std::vector<Eigen::Vector3d> out{pts.front()};
+  size_t i = 0;
+  while (i + 1 < pts.size()) {
+    size_t best = i + 1;
+    double need = edge[i];
+    for (size_t j = i + 2; j < pts.size(); ++j) {
+      need = std::min(need, edge[j - 1]);
+      if (straight_traversable(trav, pts[i], pts[j], need - 0.02)) best = j;
+    }
+    out.push_back(pts[best]);
+    i = best;
+  }
+  return out;
+}
+
+}  // namespace
+
+Path drive_path(const TraversabilityMap& trav, const std::vector<Eigen::Vector3d>& points_W) {
+  if (points_W.size() < 2) return Path{points_W};
+  const Path pulled{pull_string(trav, points_W)};
+  // Arcs only where the body has room to spare (TARE's rule): the follower
+  // then keeps its speed through turns without grazing anything.
+  const double arc_clearance = std::min(trav.comfort_clearance_m(), trav.hard_clearance_m() + 0.15);
+  return round_corners(pulled, CornerRounding{}, [&](const Eigen::Vector3d& p) {
+    const auto cell = floor_under(trav, p);
+    return cell && trav.clearance_m(*cell) >= arc_clearance;
+  });
+}
+
+PolylinePrefix polyline_prefix(const std::vector<Eigen::Vector3d>& points_W, double length_m) {
+  PolylinePrefix out;
+  if (points_W.empty()) return out;
+  out.points_W.push_back(points_W.front());
+  double left = length_m;
+  for (size_t k = 1; k < points_W.size(); ++k) {
+    const double seg = (points_W[k] - points_W[k - 1]).norm();
+    if (seg >= left) {
+      // The cut: the vertex itself if it is (almost) exactly there.
+      if (seg - left < 1e-9) {
+        out.points_W.push_back(points_W[k]);
+        out.next = k + 1;
+      } else {
+        out.points_W.push_back(points_W[k - 1] + (points_W[k] - points_W[k - 1]) * (left / seg));
+        out.next = k;
+      }
+      return out;
+    }
+    out.points_W.push_back(points_W[k]);
+    left -= seg;
+  }
+  out.next = points_W.size();
+  return out;
+}
+
+}  // namespace oto::planner
