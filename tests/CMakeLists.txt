@@ -82,6 +82,15 @@ add_test(NAME cli_bench_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_chec
 add_test(NAME cli_bench COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_bench PROPERTIES TIMEOUT 1500)
 
+# The known-map oracle (oto_explore --method oracle): set cover, ground graph
+# and plan on the mini world; its route driven by the simulator on mini.
+oto_test(test_oracle sim/test_oracle.cpp)
+target_link_libraries(test_oracle PRIVATE oto_oracle)
+add_executable(test_oracle_mini scenario/test_oracle_mini.cpp)
+target_link_libraries(test_oracle_mini PRIVATE oto_oracle oto_sim oto_planner GTest::gtest_main oto_warnings)
+target_compile_definitions(test_oracle_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_oracle_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
 # The baselines NBVP and GBP in closed loop on mini.
 add_executable(test_baselines_mini scenario/test_baselines_mini.cpp)
 target_link_libraries(test_baselines_mini PRIVATE oto_app_config oto_sim oto_planner GTest::gtest_main oto_warnings)

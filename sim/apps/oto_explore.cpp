@@ -5,8 +5,13 @@
 // Methods: `route`, a scripted drive along the world's route CSV (or --route
 // FILE); `tare`, the hierarchical exploration planner; `oto`, the same planner
 // with OTO's contributions (each can be switched off in a config file's
-// `planner: oto:` section, for ablations). Planner parameters come from the
-// scene defaults and the `planner:` sections of --config files.
+// `planner: oto:` section, for ablations); `nbvp` and `gbp`, the baselines
+// (configs/nbvp.yaml, configs/gbp.yaml); `oracle`, a reference that knows
+// the TRUE mesh: viewpoints covering 95 % of the observable surface, ordered
+// by the ATSP solver, driven as a route (summary.json's "oracle" object holds
+// its own estimates; every metric is still the simulator's). Planner
+// parameters come from the scene defaults and the `planner:` sections of
+// --config files.
 
 #include <cstdio>
 #include <iostream>
@@ -20,6 +25,7 @@
 #include "planner_config.hpp"
 #include "planner_driver.hpp"
 #include "oto/sim/errors.hpp"
+#include "oto/sim/oracle.hpp"
 #include "oto/sim/regions.hpp"
 #include "oto/sim/render.hpp"
 #include "oto/sim/route_driver.hpp"
@@ -47,7 +53,15 @@ const char* kUsage =
     "usage: oto_explore --world FILE.yaml --out DIR [--method route] [--route FILE.csv]\n"
     "                   [--seed N] [--config FILE.yaml]... [--cache-dir DIR] [--no-render]\n"
     "                   [--save-map FILE.bt] [--measure-full-frontier]\n"
-    "methods: route, tare, oto\n";
+    "methods: route, tare, oto, nbvp, gbp, oracle\n"
+    "  route: a scripted drive; tare, oto: the hierarchical planner without / with OTO's parts;\n"
+    "  nbvp, gbp: the baselines; oracle: a route planned on the true mesh (a reference)\n";
+
+// The hierarchical planner (TARE, and OTO on top of it).
+bool is_tare_family(const std::string& method) { return method == "tare" || method == "oto"; }
+bool is_planner(const std::string& method) {
+  return is_tare_family(method) || method == "nbvp" || method == "gbp";
+}
 
 Args parse(int argc, char** argv) {
   Args a;
@@ -74,9 +88,10 @@ Args parse(int argc, char** argv) {
   }
   if (a.world.empty()) throw apps::UsageError("--world is required");
   if (a.out.empty()) throw apps::UsageError("--out is required");
-  if (a.method != "route" && a.method != "tare" && a.method != "oto")
-    throw apps::UsageError("--method: unknown method '" + a.method + "' (available: route, tare, oto)");
-  if (a.measure_full_frontier && a.method == "route")
+  if (a.method != "route" && a.method != "oracle" && !is_planner(a.method))
+    throw apps::UsageError("--method: unknown method '" + a.method +
+                           "' (available: route, tare, oto, nbvp, gbp, oracle)");
+  if (a.measure_full_frontier && !is_tare_family(a.method))
     throw apps::UsageError("--measure-full-frontier: needs a planner method (tare, oto)");
   return a;
 }
@@ -120,6 +135,36 @@ sim::JsonObject median_p95(std::vector<double> v) {
   return j;
 }
 
+std::string route_csv(const Path& route) {
+  std::string text = "x,y,z\n";
+  char line[96];
+  for (const auto& p : route.waypoints_W) {
+    std::snprintf(line, sizeof(line), "%.4f,%.4f,%.4f\n", p.x(), p.y(), p.z());
+    text += line;
+  }
+  return text;
+}
+
+// The oracle's own account of its route (the run's metrics stay the simulator's).
+sim::JsonObject oracle_summary(const sim::KnownMapOracle::Config& config,
+                               const sim::OracleResult& o, double max_speed_mps) {
+  sim::JsonObject j;
+  j.add("viewpoints", static_cast<uint64_t>(o.viewpoints.size()))
+      .add("candidates", static_cast<uint64_t>(o.candidates))
+      .add("coverage_target", config.coverage_target, 4)
+      .add("estimated_coverage_by_viewpoints", o.covered_fraction, 4)
+      .add("route_waypoints", static_cast<uint64_t>(o.route.waypoints_W.size()))
+      .add("graph_length_m", o.graph_length_m, 2)
+      .add("tour_length_m", o.tour_length_m, 2)
+      .add("tour_time_at_max_speed_s", o.tour_length_m / max_speed_mps, 2)
+      .add("segments_touching_mesh", static_cast<uint64_t>(o.segments_touching_mesh))
+      .add("atsp_kicks", o.atsp_kicks)
+      .add_bool("atsp_optimal", o.atsp_optimal)
+      .add("atsp_wall_time_s", o.atsp_wall_s, 3)
+      .add("compute_wall_time_s", o.compute_wall_s, 3);
+  return j;
+}
+
 int run(const Args& args) {
   // Everything that can be wrong with the input is checked before any output exists.
   const sim::RunConfig config = sim::load_run_config(args.configs);
@@ -133,18 +178,38 @@ int run(const Args& args) {
   }
 
   std::optional<planner::ExplorationConfig> planner_config;
-  if (args.method != "route") {
+  std::optional<planner::NbvpPlanner::Config> nbvp_config;
+  std::optional<planner::GbpPlanner::Config> gbp_config;
+  if (is_tare_family(args.method)) {
     planner_config = apps::load_planner_config(scenario, args.configs, args.seed, args.method);
     planner_config->measure_full_frontier = args.measure_full_frontier;
+  } else if (args.method == "nbvp") {
+    nbvp_config = apps::load_nbvp_config(scenario, args.configs, args.seed);
+  } else if (args.method == "gbp") {
+    gbp_config = apps::load_gbp_config(scenario, args.configs, args.seed);
   }
 
   const sim::GroundTruth& gt = scenario.ground_truth(args.cache_dir);
+  const sim::KnownMapOracle::Config oracle_config;
+  std::optional<sim::OracleResult> oracle;
+  if (args.method == "oracle") {
+    oracle = sim::KnownMapOracle(oracle_config).plan(scenario);
+    route = oracle->route;
+  }
   std::unique_ptr<sim::Driver> driver;
   apps::PlannerDriver* planner_driver = nullptr;
-  if (args.method == "route") {
+  if (!is_planner(args.method)) {
+    // route and oracle: drive the route; the run is complete at its end.
     driver = std::make_unique<sim::RouteDriver>(route);
   } else {
-    auto p = std::make_unique<apps::PlannerDriver>(*planner_config, scenario.start());
+    std::unique_ptr<planner::Planner> planner;
+    if (planner_config)
+      planner = std::make_unique<planner::ExplorationPlanner>(*planner_config, scenario.start());
+    else if (nbvp_config)
+      planner = std::make_unique<planner::NbvpPlanner>(*nbvp_config, scenario.start());
+    else
+      planner = std::make_unique<planner::GbpPlanner>(*gbp_config, scenario.start());
+    auto p = std::make_unique<apps::PlannerDriver>(std::move(planner));
     planner_driver = p.get();
     driver = std::move(p);
   }
@@ -170,21 +235,27 @@ int run(const Args& args) {
     }
     summary.add("regions", regions);
   }
+  if (oracle) {
+    summary.add("oracle", oracle_summary(oracle_config, *oracle, config.vehicle.max_speed_mps));
+    // The route itself, re-drivable with --method route --route FILE.
+    out.write_text("oracle_route.csv", route_csv(oracle->route));
+  }
   if (planner_driver) {
-    std::vector<double> total, frontier, update, full;
+    std::vector<double> total;
+    for (const auto& c : planner_driver->cycles()) total.push_back(c.times.total_ms);
+    summary.add("planner_cycles", static_cast<uint64_t>(total.size())).add("planner_ms", median_p95(total));
+  }
+  if (planner_driver && planner_config) {  // the hierarchical planner's own stages and parts
+    std::vector<double> frontier, update, full;
     uint64_t mismatches = 0, enclosed = 0;
     for (const auto& c : planner_driver->cycles()) {
-      total.push_back(c.times.total_ms);
       frontier.push_back(c.times.frontiers_ms);
       update.push_back(c.times.frontier_update_ms);
       if (c.times.full_frontier_ms >= 0) full.push_back(c.times.full_frontier_ms);
       mismatches += c.frontier_mismatches;
       enclosed += c.enclosed ? 1 : 0;
     }
-    summary.add("planner_cycles", static_cast<uint64_t>(total.size()))
-        .add("planner_ms", median_p95(total))
-        .add("frontier_ms", median_p95(frontier))
-        .add("frontier_update_ms", median_p95(update));
+    summary.add("frontier_ms", median_p95(frontier)).add("frontier_update_ms", median_p95(update));
     if (args.measure_full_frontier) {
       summary.add("full_frontier_ms", median_p95(full));
       if (planner_config->oto.selective_frontiers) summary.add("frontier_mismatch_cells", mismatches);
@@ -198,8 +269,8 @@ int run(const Args& args) {
         .add_bool("refinement", oto.refinement);
     summary.add("oto", parts);
     if (oto.evaluation.enclosed_cost) summary.add("enclosed_cycles", enclosed);
-    out.write_text("planner_cycles.csv", cycles_csv(planner_driver->cycles()));
   }
+  if (planner_driver) out.write_text("planner_cycles.csv", cycles_csv(planner_driver->cycles()));
   out.write_text("summary.json", summary.str() + "\n");
   if (args.render) render(scenario, result, out);
   if (planner_driver && !args.save_map.empty()) planner_driver->planner().map().save(args.save_map.string());
