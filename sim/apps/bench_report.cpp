@@ -21,6 +21,8 @@ namespace oto::bench {
 
 namespace {
 
+constexpr const char* kOracleMethod = "oracle";
+
 // A statistic over trials; a lower bound when trials stopped at the time cap
 // (their true time and distance are larger): shown as ">X" as in Table II.
 struct Cell {
@@ -207,6 +209,26 @@ std::string comparison(const std::vector<Group>& groups, const fs::path& paper_c
   return md;
 }
 
+// Each method's average distance and time as a multiple of the oracle's on
+// the same world ("" when no world has oracle trials).
+std::string against_oracle(const std::vector<Group>& groups) {
+  std::string rows;
+  for (const auto& o : groups) {
+    if (o.method != kOracleMethod) continue;
+    const Stats od = o.distance(), ot = o.time();
+    for (const auto& g : groups)
+      if (g.world == o.world && g.method != kOracleMethod)
+        rows += "| " + g.world + " | " + g.method + " | " + ratio(g.distance().avg, od.avg) + " | " +
+                ratio(g.time().avg, ot.avg) + " |\n";
+  }
+  if (rows.empty()) return "";
+  return "The oracle (`--method oracle`) drives a route planned on the true mesh: viewpoints covering "
+         "95 % of the observable surface, ordered by the ATSP solver. Each method's average as a multiple "
+         "of the oracle's (\">\": the method's trials hit the time cap).\n\n"
+         "| world | method | distance / oracle | time / oracle |\n|---|---|---|---|\n" +
+         rows;
+}
+
 }  // namespace
 
 ReportCounts write_report(const fs::path& out, const fs::path& paper_csv) {
@@ -296,6 +318,8 @@ ReportCounts write_report(const fs::path& out, const fs::path& paper_csv) {
                opt(planner, 1) + " | " + opt(frontier, 3) + " |\n";
   }
 
+  const std::string oracle_text = against_oracle(groups);
+
   std::string trials_csv =
       "world,method,seed,status,exploration_time_s,distance_m,coverage,explored_volume_m3,"
       "collisions,sim_time_s,in_table\n";
@@ -352,6 +376,7 @@ ReportCounts write_report(const fs::path& out, const fs::path& paper_csv) {
         "again\n\n" +
         left_out;
   if (!missing.empty()) md += "\n## Not finished\n\n" + missing;
+  if (!oracle_text.empty()) md += "\n## Against the oracle\n\n" + oracle_text;
   md += "\n## Against the paper\n\n" + comparison(groups, paper_csv);
   md += runlog_section(out);
 

@@ -101,5 +101,12 @@ for k in 1 2; do "$BENCH" "${CAP[@]}" --shard "$k/2" --out "$T/cap-$k" > /dev/nu
 "$BENCH" --resume --out "$T/cap-merged" --jobs 2 --no-plots > "$T/cap-resume.log" 2>&1 || fail "resume after merge: exit $?"
 cmp "$T/cap/table.csv" "$T/cap-merged/table.csv" && echo "ok   cap: shards + merge + resume = whole" || fail "capped tables differ"
 
+# Every method of oto_explore runs under the bench; the oracle gets its own section.
+"$BENCH" --worlds mini --methods oto,nbvp,gbp,oracle --trials 1 --no-render --cache-dir "$T/cache" --no-plots \
+  --out "$T/all" > "$T/all.log" 2>&1 || fail "bench of every method: exit $?"
+[[ $(tail -n +2 "$T/all/table.csv" | wc -l) -eq 4 ]] || fail "table.csv should have 4 rows: $(cat "$T/all/table.csv")"
+grep -q "## Against the oracle" "$T/all/table.md" && grep -q "^| mini | nbvp | [0-9.]* | [0-9.]* |$" "$T/all/table.md" \
+  && echo "ok   nbvp, gbp, oracle: in the table, as multiples of the oracle" || fail "no oracle section for nbvp in table.md"
+
 [[ $fails -eq 0 ]] && echo "bench: whole = shards merged = killed + resumed; cap applied" || echo "$fails failures"
 exit $((fails > 0))
