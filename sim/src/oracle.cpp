@@ -29,6 +29,10 @@ void KnownMapOracle::Config::validate() const {
   if (atsp_max_kicks < -1) throw ConfigValueError("atsp_max_kicks", "must be >= 0, or -1 for auto");
   if (!(atsp_time_budget_ms > 0.0)) throw ConfigValueError("atsp_time_budget_ms", "must be > 0");
   if (threads < 1 || threads > 256) throw ConfigValueError("threads", "must be in [1, 256]");
+  if (!(driven_coverage_target >= 0.0 && driven_coverage_target <= 1.0))
+    throw ConfigValueError("driven_coverage_target", "must be in [0, 1]");
+  if (!(replay_spacing_m >= 0.05 && replay_spacing_m <= 10.0))
+    throw ConfigValueError("replay_spacing_m", "must be in [0.05, 10]");
 }
 
 SetCoverResult greedy_set_cover(const std::vector<std::vector<uint32_t>>& sets, uint32_t universe,
@@ -265,9 +269,9 @@ void check_ground_matches(const ReachableGround& ground, const std::vector<ViewP
 }
 
 // Set cover over the scans of the view poses the vehicle can drive to and
-// stand on with clearance; fills the counts, the chosen poses (by pose index)
-// and the tour's nodes: the start's, then theirs.
-void choose_viewpoints(const KnownMapOracle::Config& c, const Scenario& scenario,
+// stand on with clearance; fills the counts and returns the chosen poses (by
+// pose index) in the order the greedy cover took them.
+std::vector<int> choose_viewpoints(const KnownMapOracle::Config& c, const Scenario& scenario,
                        const ReachableGround& full, const RouteGround& g,
                        const std::vector<ViewPose>& poses, OracleResult& result) {
   const GroundTruth& gt = *scenario.sim_world().ground_truth;
@@ -290,12 +294,63 @@ void choose_viewpoints(const KnownMapOracle::Config& c, const Scenario& scenario
   result.covered_voxels = cover.covered;
   result.covered_fraction =
       gt.num_observable ? static_cast<double>(cover.covered) / gt.num_observable : 0.0;
-  std::sort(cover.chosen.begin(), cover.chosen.end());  // ATSP node numbering: by view pose index
-  result.tour_nodes = {0};  // the start's node; view pose 0 stands on it
-  for (int i : cover.chosen) {
+  result.greedy_viewpoints = cover.chosen.size();
+  return cover.chosen;
+}
+
+// The tour of the first k poses the cover took: the start's node (view pose
+// 0 stands on it), then theirs, numbered by view pose index.
+void take_viewpoints(const std::vector<ViewPose>& poses, const std::vector<int>& greedy, size_t k,
+                     OracleResult& result) {
+  std::vector<int> chosen(greedy.begin(), greedy.begin() + static_cast<std::ptrdiff_t>(k));
+  std::sort(chosen.begin(), chosen.end());
+  result.viewpoints.clear();
+  result.tour_nodes = {0};
+  for (int i : chosen) {
     result.viewpoints.push_back(poses[i]);
     if (poses[i].node != 0) result.tour_nodes.push_back(poses[i].node);
   }
+}
+
+// Share of the observable voxels seen by noise-free scans every spacing_m
+// along the route, the sensor turned with the route's heading. Per-worker
+// masks OR-ed: the result does not depend on scheduling.
+double replay_coverage(const Scenario& scenario, const Path& route, double spacing_m, int threads) {
+  const GroundTruth& gt = *scenario.sim_world().ground_truth;
+  const Lidar& lidar = scenario.lidar();
+  const double min_range = lidar.config().min_range_m, height = lidar.config().sensor_height_m;
+  std::vector<std::pair<Eigen::Vector3d, double>> stops;  // base, yaw
+  const auto& w = route.waypoints_W;
+  double next_m = 0.0, walked_m = 0.0;  // arc length of the next stop, and of w[i - 1]
+  for (size_t i = 1; i < w.size(); ++i) {
+    const Eigen::Vector3d d = w[i] - w[i - 1];
+    const double len = d.norm();
+    if (len <= 0.0) continue;
+    const double yaw = std::atan2(d.y(), d.x());
+    for (; next_m < walked_m + len; next_m += spacing_m)
+      stops.emplace_back(w[i - 1] + d * ((next_m - walked_m) / len), yaw);
+    walked_m += len;
+  }
+  if (!w.empty()) stops.emplace_back(w.back(), 0.0);
+  std::vector<std::vector<uint8_t>> seen(threads, std::vector<uint8_t>(gt.grid.size(), 0));
+  std::vector<std::vector<Eigen::Vector3f>> dirs(threads);
+  std::vector<std::vector<float>> t(threads);
+  parallel_for(stops.size(), threads, [&](size_t i, int wk) {
+    const Eigen::Vector3d origin = stops[i].first + Eigen::Vector3d(0, 0, height);
+    lidar.ranges(scenario.caster(), origin, stops[i].second, dirs[wk], t[wk]);
+    for (size_t r = 0; r < t[wk].size(); ++r) {
+      if (!std::isfinite(t[wk][r]) || t[wk][r] < min_range) continue;
+      if (const auto idx = gt.grid.index(origin.cast<float>() + dirs[wk][r] * t[wk][r])) seen[wk][*idx] = 1;
+    }
+  });
+  size_t hit = 0;
+  for (size_t v = 0; v < gt.grid.size(); ++v) {
+    if (!gt.observable[v]) continue;
+    bool any = false;
+    for (int wk = 0; wk < threads && !any; ++wk) any = seen[wk][v] != 0;
+    hit += any ? 1 : 0;
+  }
+  return gt.num_observable ? static_cast<double>(hit) / gt.num_observable : 0.0;
 }
 
 // Orders the tour by the ATSP (open path from the start) and the viewpoints
@@ -332,10 +387,36 @@ OracleResult KnownMapOracle::plan(const Scenario& scenario) const {
   const std::vector<float> boundary_m = boundary_distance_m(drivable);
   const RouteGround g{drivable, boundary_m, wall_factors(config_, boundary_m), scenario.terrain()};
 
-  OracleResult result;
-  choose_viewpoints(config_, scenario, full, g, poses, result);
-  order_tour(config_, g, result);
-  build_route(config_, g, result);
+  OracleResult base;
+  const std::vector<int> greedy = choose_viewpoints(config_, scenario, full, g, poses, base);
+  int routes = 0;
+  const auto route_of = [&](size_t k) {
+    OracleResult r = base;
+    take_viewpoints(poses, greedy, k, r);
+    order_tour(config_, g, r);
+    build_route(config_, g, r);
+    r.replay_coverage = replay_coverage(scenario, r.route, config_.replay_spacing_m, config_.threads);
+    ++routes;
+    return r;
+  };
+  OracleResult result = route_of(greedy.size());
+  if (config_.driven_coverage_target > 0.0 && result.replay_coverage >= config_.driven_coverage_target) {
+    // Bisection for the shortest prefix whose route meets the target (more
+    // viewpoints see more, though a different tour may see a little less:
+    // the prefix found meets the target, it may not be the very shortest).
+    size_t lo = 1, hi = greedy.size();
+    while (lo < hi) {
+      const size_t mid = lo + (hi - lo) / 2;
+      OracleResult r = route_of(mid);
+      if (r.replay_coverage >= config_.driven_coverage_target) {
+        hi = mid;
+        result = std::move(r);
+      } else {
+        lo = mid + 1;
+      }
+    }
+  }
+  result.calibration_routes = routes;
   result.compute_wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return result;
 }

@@ -130,8 +130,12 @@ class MiniOracle : public ::testing::Test {
                                                            s.spec().bounds_W,
                                                            s.config().ground_truth.ground_cell_m));
     result_ = new OracleResult(KnownMapOracle(KnownMapOracle::Config{}).plan(s));
+    KnownMapOracle::Config whole;
+    whole.driven_coverage_target = 0.0;  // keep the whole cover
+    whole_cover_ = new OracleResult(KnownMapOracle(whole).plan(s));
   }
   static void TearDownTestSuite() {
+    delete whole_cover_;
     delete result_;
     delete ground_;
     delete scenario_;
@@ -139,11 +143,13 @@ class MiniOracle : public ::testing::Test {
   static const GroundTruth& gt() { return *scenario_->sim_world().ground_truth; }
   static Scenario* scenario_;
   static ReachableGround* ground_;
-  static OracleResult* result_;
+  static OracleResult* result_;       // the default: the prefix of the cover the driven route needs
+  static OracleResult* whole_cover_;  // every viewpoint the cover took
 };
 Scenario* MiniOracle::scenario_ = nullptr;
 ReachableGround* MiniOracle::ground_ = nullptr;
 OracleResult* MiniOracle::result_ = nullptr;
+OracleResult* MiniOracle::whole_cover_ = nullptr;
 
 TEST_F(MiniOracle, GroundGraphIsTheGroundTruthsAndSymmetric) {
   const ReachableGround& g = *ground_;
@@ -189,10 +195,12 @@ TEST_F(MiniOracle, BoundaryDistanceAndShortestPathsAreConsistent) {
   EXPECT_NEAR(sp.cost[far], length, 1e-6);
 }
 
-// The chosen viewpoints' noise-free scans, recomputed here, see at least the
+// The whole cover's noise-free scans, recomputed here, see at least the
 // target share of the observable voxels, and exactly the share the oracle says.
 TEST_F(MiniOracle, ChosenViewpointsCoverTheTarget) {
-  const OracleResult& r = *result_;
+  const OracleResult& r = *whole_cover_;
+  EXPECT_EQ(r.viewpoints.size(), r.greedy_viewpoints);
+  EXPECT_EQ(r.calibration_routes, 1);
   ASSERT_FALSE(r.viewpoints.empty());
   // Candidates: the view poses the vehicle can drive to and stand on with
   // clearance; every chosen one is such a pose.
@@ -223,6 +231,23 @@ TEST_F(MiniOracle, ChosenViewpointsCoverTheTarget) {
   EXPECT_EQ(covered, r.covered_voxels);
   EXPECT_DOUBLE_EQ(fraction, r.covered_fraction);
   EXPECT_LT(r.viewpoints.size(), r.candidates / 2);  // a cover, not every pose
+}
+
+// By default the route keeps only the prefix of the cover that the driving
+// vehicle needs (its replayed scans see the target): fewer viewpoints, a
+// shorter tour. Whether the driven run really covers it is the simulator's
+// verdict (test_oracle_mini).
+TEST_F(MiniOracle, DrivenRouteNeedsOnlyAPrefixOfTheCover) {
+  const OracleResult& r = *result_;
+  const OracleResult& w = *whole_cover_;
+  EXPECT_EQ(r.greedy_viewpoints, w.viewpoints.size());
+  EXPECT_GE(r.replay_coverage, KnownMapOracle::Config{}.driven_coverage_target);
+  EXPECT_GE(w.replay_coverage, r.replay_coverage - 0.02);
+  EXPECT_LT(r.viewpoints.size(), w.viewpoints.size());
+  EXPECT_LT(r.tour_length_m, w.tour_length_m);
+  EXPECT_GT(r.calibration_routes, 2);
+  RecordProperty("viewpoints", std::to_string(r.viewpoints.size()) + " of " + std::to_string(w.viewpoints.size()));
+  RecordProperty("tour_length_m", std::to_string(r.tour_length_m) + " vs " + std::to_string(w.tour_length_m));
 }
 
 TEST_F(MiniOracle, TourStartsAtTheStartAndVisitsEveryViewpointOnceInRouteOrder) {

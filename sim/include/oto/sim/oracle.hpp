@@ -40,6 +40,12 @@ struct OracleResult {
   size_t observable_voxels = 0;
   size_t covered_voxels = 0;          // seen by the chosen viewpoints' noise-free scans
   double covered_fraction = 0.0;      // the oracle's estimate, not the simulator's coverage
+  size_t greedy_viewpoints = 0;  // viewpoints the full cover (to coverage_target) took
+  // The route replayed with noise-free scans every replay_spacing_m: the
+  // share of the observable voxels they see (the oracle's estimate, used to
+  // choose how many viewpoints to keep; the run's coverage is the simulator's).
+  double replay_coverage = 0.0;
+  int calibration_routes = 0;  // routes planned and replayed to choose the prefix
   double graph_length_m = 0.0;        // the legs' shortest ground paths, before straightening
   double tour_length_m = 0.0;         // geometric length of `route`
   size_t segments_touching_mesh = 0;  // route segments where the body touches the mesh (want 0)
@@ -57,6 +63,15 @@ class KnownMapOracle {
     // the oracle does the same job, so its tour is a reference for the
     // planners' distances, not for complete coverage.
     double coverage_target = 0.95;
+    // A driving vehicle scans all along its route, not only at viewpoints,
+    // so far fewer of them are needed than the cover of single scans says
+    // (on mini 93 viewpoints, 186 m, where the planners drive 63-130 m). The
+    // oracle keeps the shortest prefix of the greedy cover whose route,
+    // replayed with noise-free scans every replay_spacing_m (2 m/s at the
+    // 5 Hz scan rate), sees driven_coverage_target of the observable voxels
+    // (bisection on the prefix length; 0 = off, keep the whole cover).
+    double driven_coverage_target = 0.95;
+    double replay_spacing_m = 0.4;
     // Viewpoints only on nodes at least this far inside the reachable
     // ground (the start excepted). Boundary nodes stand 0.3-0.55 m from an
     // obstacle, so 0.25 m keeps the vehicle's centre >= 0.55 m from it, as
