@@ -59,12 +59,7 @@ void ExplorationConfig::validate() const {
 
 ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Pose2_5& start)
     : config_(config),
-      map_([&] {
-        config.validate();
-        OccupancyMap::Config m = config.map;
-        m.z_shift_m = OccupancyMap::z_shift_for_ground(start.position_W.z(), m.resolution_m);
-        return m;
-      }()),
+      map_((config.validate(), OccupancyMap::for_start(config.map, start.position_W.z()))),
       trav_(map_, config.traversability),
       escape_trav_(map_,
                    [&] {
@@ -88,9 +83,9 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
       enclosed_detector_(config.oto.enclosed) {}
 
 void ExplorationPlanner::add_scan(const Scan& scan) {
-  const Eigen::Vector3d base = scan.origin_W - Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m);
-  map_.mark_footprint(base, config_.traversability.footprint_radius_m, config_.traversability.body_height_m);
-  const std::vector<size_t>& changed = map_.insert(scan);
+  const std::vector<size_t>& changed =
+      map_.insert_from_vehicle(scan, config_.viewpoints.sensor_height_m, config_.traversability.footprint_radius_m,
+                               config_.traversability.body_height_m);
   if (config_.oto.selective_frontiers)
     changed_since_plan_.insert(changed_since_plan_.end(), changed.begin(), changed.end());
   coverage_.update(scan);

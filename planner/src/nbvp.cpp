@@ -43,22 +43,15 @@ void NbvpPlanner::Config::validate() const {
 
 NbvpPlanner::NbvpPlanner(const Config& config, const Pose2_5& start)
     : config_(config),
-      map_([&] {
-        config.validate();
-        OccupancyMap::Config m = config.map;
-        m.z_shift_m = OccupancyMap::z_shift_for_ground(start.position_W.z(), m.resolution_m);
-        return m;
-      }()),
+      map_((config.validate(), OccupancyMap::for_start(config.map, start.position_W.z()))),
       trav_(map_, config.traversability),
       gain_(map_, config.gain),
       rng_(config.seed) {}
 
 void NbvpPlanner::add_scan(const Scan& scan) {
   // As the TARE planner: the robot knows the ground under its footprint.
-  const Eigen::Vector3d base = scan.origin_W - Eigen::Vector3d(0, 0, config_.gain.sensor_height_m);
-  map_.mark_footprint(base, config_.traversability.footprint_radius_m,
-                      config_.traversability.body_height_m);
-  map_.insert(scan);
+  map_.insert_from_vehicle(scan, config_.gain.sensor_height_m, config_.traversability.footprint_radius_m,
+                           config_.traversability.body_height_m);
   const Eigen::Vector3d reach = Eigen::Vector3d::Constant(config_.map.max_range_m);
   scanned_W_.extend(scan.origin_W - reach);
   scanned_W_.extend(scan.origin_W + reach);

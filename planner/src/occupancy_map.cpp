@@ -26,6 +26,19 @@ double OccupancyMap::z_shift_for_ground(double ground_z_W, double resolution_m) 
   return (0.5 - frac) * resolution_m;
 }
 
+OccupancyMap::Config OccupancyMap::for_start(const Config& config, double ground_z_W) {
+  config.validate();
+  Config c = config;
+  c.z_shift_m = z_shift_for_ground(ground_z_W, c.resolution_m);
+  return c;
+}
+
+const std::vector<size_t>& OccupancyMap::insert_from_vehicle(const Scan& scan, double sensor_height_m,
+                                                             double footprint_radius_m, double body_height_m) {
+  mark_footprint(scan.origin_W - Eigen::Vector3d(0, 0, sensor_height_m), footprint_radius_m, body_height_m);
+  return insert(scan);
+}
+
 OccupancyMap::OccupancyMap(const Config& config)
     : config_(config), shift_M_W_(0.0, 0.0, config.z_shift_m) {
   config_.validate();

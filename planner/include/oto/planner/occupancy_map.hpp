@@ -59,8 +59,16 @@ class OccupancyMap {
   // are reported with the next insert's.
   void mark_footprint(const Eigen::Vector3d& base_W, double radius_m, double height_m);
 
+  // A ground vehicle's scan: its footprint first (mark_footprint at the base
+  // sensor_height_m below the scan origin), then the scan; returns insert's.
+  const std::vector<size_t>& insert_from_vehicle(const Scan& scan, double sensor_height_m, double footprint_radius_m,
+                                                 double body_height_m);
+
   // Shift that puts a ground plane at height ground_z_W mid-layer.
   static double z_shift_for_ground(double ground_z_W, double resolution_m);
+  // The config, validated, with that shift for a robot starting on ground_z_W
+  // (what every planner builds its map from).
+  static Config for_start(const Config& config, double ground_z_W);
 
   // The dense grid is indexed in the map frame M; convert with these.
   const VoxelGrid& grid() const { return grid_; }
