@@ -15,6 +15,7 @@
 #include <string>
 
 #include "analytic_scans.hpp"
+#include "ground_worlds.hpp"
 #include "map_fixtures.hpp"
 #include "oto/planner/gbp.hpp"
 #include "oto/planner/ground_edges.hpp"
@@ -41,27 +42,6 @@ struct Corridor {
   void map_into(GbpPlanner& planner) const {
     for (double x = x0; x <= x1; x += 1.0)
       planner.add_scan(testing::lidar_scan(world, {x, 2.0, 0.75}, kRange));
-  }
-};
-
-// A ramp (12 %) from a lower floor up to a raised deck 1.5 m high, between
-// walls 6 m apart, mapped with a 4 m sensor from x = 2 to 22.
-struct RampToDeck {
-  testing::AnalyticWorld world;
-  GbpPlanner::Config config;
-  static constexpr double kRange = 4.0, kX0 = 10.0, kRise = 1.5, kX1 = 10.0 + 1.5 / 0.12;
-  RampToDeck() {
-    world.ramps.push_back({kX0, kX1, 0, 6, 0, kRise});
-    world.boxes.emplace_back(Eigen::Vector3d(kX1, 0, 0), Eigen::Vector3d(45, 6, kRise));
-    world.boxes.emplace_back(Eigen::Vector3d(-5, -0.3, 0), Eigen::Vector3d(45, 0, 5));
-    world.boxes.emplace_back(Eigen::Vector3d(-5, 6, 0), Eigen::Vector3d(45, 6.3, 5));
-    config.map = testing::ground_map_config(
-        Eigen::AlignedBox3d(Eigen::Vector3d(-4, -1, -1), Eigen::Vector3d(44, 7, 5)));
-    config.map.max_range_m = kRange;
-    config.gain.range_m = kRange;
-  }
-  double ground(double x) const {
-    return x < kX0 ? 0.0 : x > kX1 ? kRise : world.ramps[0].height(x);
   }
 };
 
@@ -154,11 +134,10 @@ TEST(Gbp, LocalGraphIsValidForAGroundVehicle) {
 // The local graph spans both floors through the ramp, its vertices on the
 // analytic ground.
 TEST(Gbp, LocalGraphFollowsARamp) {
-  const RampToDeck w;
+  const testing::RampToDeck<GbpPlanner::Config> w;
   const Pose2_5 robot{Eigen::Vector3d(16.0, 3.0, w.ground(16.0)), 0.0};
   GbpPlanner planner(w.config, robot);
-  for (double x = 2.0; x <= 22.0; x += 1.0)
-    planner.add_scan(testing::lidar_scan(w.world, {x, 3.0, w.ground(x) + 0.75}, w.kRange));
+  w.map_into(planner);
   const PlanResult r = planner.plan(robot, 0.0);
   ASSERT_EQ(r.mode, "local");
   expect_valid_local_graph(planner, w.config, robot);

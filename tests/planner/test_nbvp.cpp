@@ -11,6 +11,7 @@
 #include <string>
 
 #include "analytic_scans.hpp"
+#include "ground_worlds.hpp"
 #include "map_fixtures.hpp"
 #include "oto/planner/ground_edges.hpp"
 #include "oto/planner/ground_path.hpp"
@@ -58,32 +59,6 @@ struct KnownRoom {
     for (double x = 1.0; x <= 7.0; x += 1.0)
       for (double y = 1.0; y <= 5.0; y += 1.0)
         planner.add_scan(testing::lidar_scan(world, {x, y, 0.75}, 15.0, 720));
-  }
-};
-
-// A ramp (12 %) from a lower floor up to a raised deck 1.5 m high, between
-// walls 6 m apart, mapped with a 4 m sensor from x = 2 to 22: unknown from
-// x ≈ 26 on, on the deck.
-struct RampToDeck {
-  testing::AnalyticWorld world;
-  NbvpPlanner::Config config;
-  static constexpr double kRange = 4.0, kX0 = 10.0, kRise = 1.5, kX1 = 10.0 + 1.5 / 0.12;
-  RampToDeck() {
-    world.ramps.push_back({kX0, kX1, 0, 6, 0, kRise});
-    world.boxes.emplace_back(Eigen::Vector3d(kX1, 0, 0), Eigen::Vector3d(45, 6, kRise));
-    world.boxes.emplace_back(Eigen::Vector3d(-5, -0.3, 0), Eigen::Vector3d(45, 0, 5));
-    world.boxes.emplace_back(Eigen::Vector3d(-5, 6, 0), Eigen::Vector3d(45, 6.3, 5));
-    config.map = testing::ground_map_config(
-        Eigen::AlignedBox3d(Eigen::Vector3d(-4, -1, -1), Eigen::Vector3d(44, 7, 5)));
-    config.map.max_range_m = kRange;
-    config.gain.range_m = kRange;
-  }
-  double ground(double x) const {
-    return x < kX0 ? 0.0 : x > kX1 ? kRise : world.ramps[0].height(x);
-  }
-  void map_into(NbvpPlanner& planner) const {
-    for (double x = 2.0; x <= 22.0; x += 1.0)
-      planner.add_scan(testing::lidar_scan(world, {x, 3.0, ground(x) + 0.75}, kRange));
   }
 };
 
@@ -149,7 +124,7 @@ TEST(Nbvp, TreeIsValidForAGroundVehicle) {
 // floors, each on walkable floor, and the best branch climbs to the deck
 // where the unknown is.
 TEST(Nbvp, TreeFollowsARampUpToTheDeck) {
-  const RampToDeck w;
+  const testing::RampToDeck<NbvpPlanner::Config> w;
   const Pose2_5 robot{Eigen::Vector3d(16.0, 3.0, w.ground(16.0)), 0.0};
   NbvpPlanner planner(w.config, robot);
   w.map_into(planner);
