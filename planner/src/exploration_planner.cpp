@@ -1,5 +1,7 @@
 #include "oto/planner/exploration_planner.hpp"
 
+#include "planner_common.hpp"
+
 #include "oto/planner/path_smoothing.hpp"
 #include "oto/planner/viewpoint_graph.hpp"
 
@@ -13,10 +15,8 @@ namespace oto::planner {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using detail::Clock;
+using detail::ms_since;
 
 // The map's occupied surface points in the box (the enclosed-region cloud).
 std::vector<Eigen::Vector3d> occupied_points_in(const OccupancyMap& map, const Eigen::AlignedBox3d& box_W) {

@@ -1,5 +1,7 @@
 #include "oto/planner/gbp.hpp"
 
+#include "planner_common.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -15,10 +17,8 @@ namespace oto::planner {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using detail::Clock;
+using detail::ms_since;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kResample_m = 0.5;         // path sampling for the direction distance
@@ -80,13 +80,7 @@ std::pair<double, double> remaining_and_offset(const Path& path, const Eigen::Ve
 }  // namespace
 
 void GbpPlanner::Config::validate() const {
-  map.validate();
-  traversability.validate();
-  gain.validate();
-  if (!(gain.range_m <= map.max_range_m))
-    throw std::invalid_argument("gain.range_m: must not exceed the sensor range (map.max_range_m)");
-  if (!(max_edge_m >= 2.0 * map.resolution_m && max_edge_m <= 20.0))
-    throw std::invalid_argument("max_edge_m: must be in [2 map cells, 20]");
+  detail::validate_sampling_planner(map, traversability, gain, max_edge_m);
   if (!(local_half_extent_m.head<2>().minCoeff() >= max_edge_m && local_half_extent_m.z() > 0.0 &&
         local_half_extent_m.maxCoeff() <= 200.0))
     throw std::invalid_argument(

@@ -1,5 +1,7 @@
 #include "oto/planner/nbvp.hpp"
 
+#include "planner_common.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,21 +15,13 @@ namespace oto::planner {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
+using detail::Clock;
+using detail::ms_since;
 
 }  // namespace
 
 void NbvpPlanner::Config::validate() const {
-  map.validate();
-  traversability.validate();
-  gain.validate();
-  if (!(gain.range_m <= map.max_range_m))
-    throw std::invalid_argument("gain.range_m: must not exceed the sensor range (map.max_range_m)");
-  if (!(max_edge_m >= 2.0 * map.resolution_m && max_edge_m <= 20.0))
-    throw std::invalid_argument("max_edge_m: must be in [2 map cells, 20]");
+  detail::validate_sampling_planner(map, traversability, gain, max_edge_m);
   if (!(degressive_coeff_per_m >= 0.0 && degressive_coeff_per_m <= 10.0))
     throw std::invalid_argument("degressive_coeff_per_m: must be in [0, 10]");
   if (initial_nodes < 1) throw std::invalid_argument("initial_nodes: must be >= 1");

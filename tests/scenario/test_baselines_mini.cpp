@@ -5,20 +5,13 @@
 
 #include <memory>
 
+#include "mini_scenario.hpp"
 #include "oto/sim/scenario.hpp"
 #include "planner_config.hpp"
 #include "planner_driver.hpp"
 
 namespace oto {
 namespace {
-
-// Held by pointer: the scenario's world refers to its own mesh, so it is never moved.
-std::unique_ptr<sim::Scenario> mini() {
-  auto scenario =
-      std::make_unique<sim::Scenario>(std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml", sim::RunConfig{});
-  scenario->ground_truth({});
-  return scenario;
-}
 
 sim::RunResult run(const sim::Scenario& scenario, std::unique_ptr<planner::Planner> planner) {
   apps::PlannerDriver driver(std::move(planner));
@@ -33,7 +26,7 @@ void expect_explored(const sim::RunResult& r) {
 }
 
 TEST(NbvpMini, ExploresToCompletionDeterministically) {
-  const auto owner = mini();
+  const auto owner = testing::mini_scenario();
   const auto config = apps::load_nbvp_config(*owner, {}, 1);
   const sim::RunResult a = run(*owner, std::make_unique<planner::NbvpPlanner>(config, owner->start()));
   expect_explored(a);
@@ -45,7 +38,7 @@ TEST(NbvpMini, ExploresToCompletionDeterministically) {
 }
 
 TEST(GbpMini, ExploresToCompletionDeterministically) {
-  const auto owner = mini();
+  const auto owner = testing::mini_scenario();
   const auto config = apps::load_gbp_config(*owner, {}, 1);
   const sim::RunResult a = run(*owner, std::make_unique<planner::GbpPlanner>(config, owner->start()));
   expect_explored(a);

@@ -5,20 +5,13 @@
 
 #include <memory>
 
+#include "mini_scenario.hpp"
 #include "oto/sim/scenario.hpp"
 #include "planner_config.hpp"
 #include "planner_driver.hpp"
 
 namespace oto {
 namespace {
-
-// Held by pointer: the scenario's world refers to its own mesh, so it is never moved.
-std::unique_ptr<sim::Scenario> mini() {
-  auto scenario =
-      std::make_unique<sim::Scenario>(std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml", sim::RunConfig{});
-  scenario->ground_truth({});
-  return scenario;
-}
 
 // One closed-loop run, judged as every acceptance run is: complete, coverage
 // of the observable surface >= 0.95, no collision, in reasonable time.
@@ -33,7 +26,7 @@ sim::RunResult run_and_check(const sim::Scenario& scenario, apps::PlannerDriver&
 }
 
 TEST(TareMini, ExploresToCompletionWithoutCollisions) {
-  const auto owner = mini();
+  const auto owner = testing::mini_scenario();
   const sim::Scenario& scenario = *owner;
   // The parameters oto_explore would use on this world.
   const planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
@@ -50,7 +43,7 @@ TEST(TareMini, ExploresToCompletionWithoutCollisions) {
 // OTO with every part on; its selective frontier set is compared with the
 // full window detector in every cycle of the run.
 TEST(OtoMini, ExploresToCompletionAndSelectiveFrontiersMatchTheFullDetector) {
-  const auto owner = mini();
+  const auto owner = testing::mini_scenario();
   const sim::Scenario& scenario = *owner;
   planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1, "oto");
   config.measure_full_frontier = true;

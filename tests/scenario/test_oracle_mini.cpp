@@ -8,18 +8,11 @@
 
 #include "oto/sim/oracle.hpp"
 #include "oto/sim/route_driver.hpp"
+#include "mini_scenario.hpp"
 #include "oto/sim/scenario.hpp"
 
 namespace oto {
 namespace {
-
-// Held by pointer: the scenario's world refers to its own mesh, so it is never moved.
-std::unique_ptr<sim::Scenario> mini() {
-  auto scenario = std::make_unique<sim::Scenario>(
-      std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml", sim::RunConfig{});
-  scenario->ground_truth({});
-  return scenario;
-}
 
 struct OracleRun {
   sim::OracleResult plan;
@@ -35,7 +28,7 @@ OracleRun plan_and_drive(const sim::Scenario& scenario) {
 }
 
 TEST(OracleMini, DrivenRouteCompletesWithFullCoverageAndNoCollision) {
-  const auto owner = mini();
+  const auto owner = testing::mini_scenario();
   const OracleRun r = plan_and_drive(*owner);
   RecordProperty("viewpoints", std::to_string(r.plan.viewpoints.size()));
   RecordProperty("tour_length_m", std::to_string(r.plan.tour_length_m));
@@ -54,7 +47,7 @@ TEST(OracleMini, DrivenRouteCompletesWithFullCoverageAndNoCollision) {
 
 // Two runs give the same plan and the same simulated run (wall clock aside).
 TEST(OracleMini, TwoRunsAreIdentical) {
-  const auto owner = mini();
+  const auto owner = testing::mini_scenario();
   const OracleRun a = plan_and_drive(*owner);
   const OracleRun b = plan_and_drive(*owner);
   EXPECT_EQ(a.plan.route_nodes, b.plan.route_nodes);
