@@ -88,6 +88,7 @@ void ExplorationPlanner::add_scan(const Scan& scan) {
                                config_.traversability.body_height_m);
   if (config_.oto.selective_frontiers)
     changed_since_plan_.insert(changed_since_plan_.end(), changed.begin(), changed.end());
+  trav_.note_last_insert();
   coverage_.update(scan);
 }
 
@@ -240,7 +241,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   const auto t_start = Clock::now();
   PlanResult result;
   const size_t searches0 = search_.searches(), expansions0 = search_.expansions();
-  trav_.invalidate();
+  trav_.refresh();
   const Eigen::Vector3d base = robot.position_W;
   roadmap_.add_pose(base, trav_);
 

@@ -117,6 +117,7 @@ void GbpPlanner::add_scan(const Scan& scan) {
   // As the TARE planner: the robot knows the ground under its footprint.
   map_.insert_from_vehicle(scan, config_.gain.sensor_height_m, config_.traversability.footprint_radius_m,
                            config_.traversability.body_height_m);
+  trav_.note_last_insert();
 }
 
 double GbpPlanner::gain_at(size_t cell) {
@@ -310,7 +311,7 @@ void GbpPlanner::commit(Path path, double t_s, std::string mode) {
 PlanResult GbpPlanner::plan(const Pose2_5& robot, double t_s) {
   const auto t_start = Clock::now();
   PlanResult result;
-  trav_.invalidate();
+  trav_.refresh();
   gain_cache_.clear();
   auto finish = [&](PlanResult& r) -> PlanResult& {
     r.frontier_cells = frontiers_.size();

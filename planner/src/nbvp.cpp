@@ -46,6 +46,7 @@ void NbvpPlanner::add_scan(const Scan& scan) {
   // As the TARE planner: the robot knows the ground under its footprint.
   map_.insert_from_vehicle(scan, config_.gain.sensor_height_m, config_.traversability.footprint_radius_m,
                            config_.traversability.body_height_m);
+  trav_.note_last_insert();
   const Eigen::Vector3d reach = Eigen::Vector3d::Constant(config_.map.max_range_m);
   scanned_W_.extend(scan.origin_W - reach);
   scanned_W_.extend(scan.origin_W + reach);
@@ -159,7 +160,7 @@ Path NbvpPlanner::execute(int best) {
 PlanResult NbvpPlanner::plan(const Pose2_5& robot, double /*t_s*/) {
   const auto t_start = Clock::now();
   PlanResult result;
-  trav_.invalidate();
+  trav_.refresh();
   best_branch_.clear();
   const auto root = trav_.floor_near(robot.position_W + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0);
   if (!root) {

@@ -103,6 +103,7 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
   // (OctoMap also reports occupancy updates that did not cross the threshold).
   changed_.swap(pending_);
   pending_.clear();
+  surface_changed_.clear();
   auto set = [&](size_t idx, CellState now) {
     uint8_t& cell = cells_[idx];
     if (cell == static_cast<uint8_t>(now)) return;
@@ -117,6 +118,7 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
     const Eigen::Vector3d frac = (p_W.cast<double>() - center_W(*idx)) / config_.resolution_m;
     for (int a = 0; a < 3; ++a)
       hit_offset_[*idx][a] = static_cast<uint8_t>(std::lround(std::clamp(frac[a] + 0.5, 0.0, 1.0) * 255.0));
+    if (cells_[*idx] == static_cast<uint8_t>(CellState::kOccupied)) surface_changed_.push_back(*idx);
     set(*idx, CellState::kOccupied);
   }
   for (auto it = tree_->changedKeysBegin(); it != tree_->changedKeysEnd(); ++it) {

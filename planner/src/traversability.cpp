@@ -48,6 +48,54 @@ void TraversabilityMap::invalidate() {
   std::fill(floor_cache_.begin(), floor_cache_.end(), 0);
 }
 
+void TraversabilityMap::note_last_insert() {
+  noted_changes_.insert(noted_changes_.end(), map_.last_changes().begin(), map_.last_changes().end());
+  noted_changes_.insert(noted_changes_.end(), map_.surface_changes().begin(), map_.surface_changes().end());
+}
+
+void TraversabilityMap::refresh() {
+  invalidate(noted_changes_);
+  noted_changes_.clear();
+}
+
+void TraversabilityMap::invalidate(const std::vector<size_t>& changed_cells) {
+  // The read sets, inverted. compute_floor(c) reads layers z-1..z+1 of c's
+  // column and of the columns up to fill_cells_ away along x and along y;
+  // compute_clearance(c) reads is_floor(c), the floors of its 8 neighbours
+  // (support, max_step_cells up or down) and the states and surface points of
+  // the disk_ columns from 1 + max_step_cells to body_cells_ above c.
+  const auto& g = map_.grid();
+  floors_dropped_.clear();
+  auto drop_floor = [&](int64_t x, int64_t y, int64_t z) {
+    if (!g.contains_local(x, y, z)) return;
+    const size_t i = g.index_of_local(x, y, z);
+    if (floor_cache_[i] == 0) return;  // never computed: nothing cached read it
+    floor_cache_[i] = 0;
+    floors_dropped_.push_back(i);
+  };
+  auto drop_clearance = [&](int64_t x, int64_t y, int64_t z) {
+    if (g.contains_local(x, y, z)) cache_[g.index_of_local(x, y, z)] = 0;
+  };
+  for (size_t cell : changed_cells) {
+    const auto l = g.local(cell);
+    for (int64_t z = l.z() - 1; z <= l.z() + 1; ++z)
+      for (int k = -fill_cells_; k <= fill_cells_; ++k) {
+        drop_floor(l.x() + k, l.y(), z);
+        if (k != 0) drop_floor(l.x(), l.y() + k, z);
+      }
+    for (const auto& d : disk_)
+      for (int dz = 1 + config_.max_step_cells; dz <= body_cells_; ++dz)
+        drop_clearance(l.x() - d[0], l.y() - d[1], l.z() - dz);
+  }
+  const int ms = config_.max_step_cells;
+  for (size_t cell : floors_dropped_) {
+    const auto l = g.local(cell);
+    for (int dz = -ms; dz <= ms; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) drop_clearance(l.x() + dx, l.y() + dy, l.z() + dz);
+  }
+}
+
 bool TraversabilityMap::is_known_floor(int64_t x, int64_t y, int64_t z) const {
   return map_.state_local(x, y, z) == CellState::kOccupied && map_.state_local(x, y, z + 1) == CellState::kFree;
 }

@@ -1,10 +1,21 @@
 #include "oto/sim/coverage.hpp"
 
+#include <utility>
+
 namespace oto::sim {
 
+namespace {
+
+Eigen::AlignedBox3d grid_box_W(const VoxelGrid& g) {
+  const Eigen::Vector3d lo = g.first().cast<double>() * g.voxel_m();
+  return {lo, lo + g.dims().cast<double>() * g.voxel_m()};
+}
+
+}  // namespace
+
 CoverageTracker::CoverageTracker(const GroundTruth& gt, double render_voxel_m)
-    : gt_(gt), observed_(gt.grid.size(), 0),
-      render_grid_(Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), render_voxel_m) {}
+    : gt_(gt), observed_(gt.grid.size(), 0), render_grid_(grid_box_W(gt.grid), render_voxel_m),
+      render_seen_(render_grid_.size(), 0) {}
 
 uint64_t CoverageTracker::pack(const Eigen::Matrix<int64_t, 3, 1>& k) {
   // 21 bits per axis with an offset: covers ±2^20 voxels (±524 km at 0.5 m).
@@ -18,14 +29,20 @@ uint64_t CoverageTracker::pack(const Eigen::Matrix<int64_t, 3, 1>& k) {
 void CoverageTracker::add_points(const std::vector<Eigen::Vector3f>& points_W) {
   for (const auto& p : points_W) {
     const auto key = gt_.grid.key(p);
-    explored_.insert(pack(key));
     if (const auto idx = gt_.grid.index_of_key(key)) {
       if (!observed_[*idx]) {
         observed_[*idx] = 1;
+        ++observed_voxels_;
         observed_observable_ += gt_.observable[*idx];
       }
+    } else {
+      explored_outside_.insert(pack(key));
     }
-    if (render_keys_.insert(pack(render_grid_.key(p))).second) render_points_.push_back(p);
+    const auto render_key = render_grid_.key(p);
+    const auto render_idx = render_grid_.index_of_key(render_key);
+    const bool first = render_idx ? std::exchange(render_seen_[*render_idx], uint8_t{1}) == 0
+                                  : render_outside_.insert(pack(render_key)).second;
+    if (first) render_points_.push_back(p);
   }
 }
 
@@ -36,7 +53,7 @@ double CoverageTracker::coverage() const {
 
 double CoverageTracker::explored_volume_m3() const {
   const double v = gt_.grid.voxel_m();
-  return static_cast<double>(explored_.size()) * v * v * v;
+  return static_cast<double>(observed_voxels_ + explored_outside_.size()) * v * v * v;
 }
 
 }  // namespace oto::sim

@@ -124,5 +124,43 @@ TEST(Traversability, TopOfALowWallIsNotFloor) {
   EXPECT_TRUE(trav.is_traversable(*floor));
 }
 
+// Invalidating only what the changed cells can reach must give the answers
+// of a map that forgets everything: drive up the ramp scan by scan, query
+// every cell after each (so stale answers would be cached), and compare each
+// cell with a traversability map built fresh on the same occupancy map. A
+// shelf hangs at the top of the body height (only the highest layer the
+// clearance reads), a low step stands at the lower deck's edge.
+TEST(Traversability, IncrementalInvalidationMatchesAFreshMap) {
+  TwoDecks w;
+  w.world.boxes.emplace_back(Eigen::Vector3d(5, 0, 1.08), Eigen::Vector3d(6, 1.5, 1.3));
+  w.world.boxes.emplace_back(Eigen::Vector3d(2, 4.5, 0), Eigen::Vector3d(3, 6, 0.2));
+  // {require_support, scans per refresh}: planners refresh once per cycle.
+  for (const auto& [support, scans_per_refresh] : {std::pair{true, 1}, {false, 1}, {true, 3}}) {
+    OccupancyMap map(map_config());
+    TraversabilityMap::Config tc;
+    tc.require_support = support;
+    TraversabilityMap incremental(map, tc);
+    size_t traversable = 0;
+    for (int k = 0; k <= 51; ++k) {
+      const double x = 1.0 + k;
+      map.insert_from_vehicle(testing::lidar_scan(w.world, {x, 3.0, w.ground(x) + 0.75}), 0.75,
+                              tc.footprint_radius_m, tc.body_height_m);
+      incremental.note_last_insert();
+      if ((k + 1) % scans_per_refresh != 0) continue;
+      incremental.refresh();
+      const TraversabilityMap fresh(map, tc);
+      size_t mismatches = 0;
+      for (size_t c = 0; c < map.grid().size(); ++c) {
+        mismatches += incremental.is_floor(c) != fresh.is_floor(c);
+        mismatches += incremental.clearance_m(c) != fresh.clearance_m(c);
+        traversable += fresh.is_traversable(c);
+      }
+      ASSERT_EQ(mismatches, 0u) << "after the scan at x = " << x << ", support " << support << ", "
+                                << scans_per_refresh << " scans per refresh";
+    }
+    EXPECT_GT(traversable, 10000u);  // the comparison covered real floor
+  }
+}
+
 }  // namespace
 }  // namespace oto::planner

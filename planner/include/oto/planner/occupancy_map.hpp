@@ -52,6 +52,11 @@ class OccupancyMap {
   // Integrates a scan; returns the dense-grid indices of the cells inside the
   // bounds that changed state (unknown -> known, or free <-> occupied).
   const std::vector<size_t>& insert(const Scan& scan);
+  // What the last insert returned, and the cells whose surface point
+  // (surface_W) it set while their state stayed occupied: together,
+  // everything a query of the dense grid can see change.
+  const std::vector<size_t>& last_changes() const { return changed_; }
+  const std::vector<size_t>& surface_changes() const { return surface_changed_; }
 
   // The robot knows it stands on ground: the cells under its footprint are
   // floor and the cells of its body free. Keeps the floor under and behind the
@@ -104,6 +109,7 @@ class OccupancyMap {
   std::vector<uint8_t> hit_;    // 1 once a return landed in the cell
   std::vector<std::array<uint8_t, 3>> hit_offset_;  // first return within the cell, 1/255ths
   std::vector<size_t> changed_;
+  std::vector<size_t> surface_changed_;
   std::vector<size_t> pending_;  // footprint changes not yet reported
   size_t known_ = 0;
 };

@@ -41,8 +41,14 @@ class TraversabilityMap {
 
   TraversabilityMap(const OccupancyMap& map, const Config& config);
 
-  // Forget cached answers (call after the map changed).
+  // Forget all cached answers.
   void invalidate();
+  // Remember the cells the map's last insert changed (call after each
+  // insert); refresh() then forgets only the cached answers those cells can
+  // reach: the same answers as invalidate(), without recomputing the parts of
+  // the map the changes cannot reach.
+  void note_last_insert();
+  void refresh();
 
   const OccupancyMap& map() const { return map_; }
   bool is_floor(size_t cell) const;
@@ -93,6 +99,10 @@ class TraversabilityMap {
   // 0 unknown, 1 not traversable, 2 + clearance in cm (capped at comfort_m_).
   mutable std::vector<uint8_t> cache_;
   mutable std::vector<uint8_t> floor_cache_;  // is_floor per cell: 0 unknown, 1 no, 2 yes
+  void invalidate(const std::vector<size_t>& changed_cells);
+
+  std::vector<size_t> noted_changes_;         // map cells changed since the last refresh()
+  std::vector<size_t> floors_dropped_;        // scratch of invalidate(changed)
   mutable std::vector<uint32_t> bfs_stamp_;   // scratch of on_ground_of_size (generation stamps)
   mutable uint32_t bfs_generation_ = 0;
   std::array<double, 63> step_m_;         // step lengths by (dx, dy, dz) offset, |dz| <= 3

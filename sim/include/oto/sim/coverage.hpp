@@ -31,10 +31,14 @@ class CoverageTracker {
 
   const GroundTruth& gt_;
   std::vector<uint8_t> observed_;            // per grid voxel
+  size_t observed_voxels_ = 0;
   size_t observed_observable_ = 0;
-  std::unordered_set<uint64_t> explored_;    // every voxel with a point, inside the grid or not
+  std::unordered_set<uint64_t> explored_outside_;  // voxels with a point outside the grid
+  // Render voxels: dense over the ground-truth box (where nearly every point
+  // lands), a set for the rest.
   VoxelGrid render_grid_;
-  std::unordered_set<uint64_t> render_keys_;
+  std::vector<uint8_t> render_seen_;
+  std::unordered_set<uint64_t> render_outside_;
   std::vector<Eigen::Vector3f> render_points_;
 };
 
