@@ -67,13 +67,15 @@ std::optional<GridPath> PathSearch::astar(size_t start, size_t goal, size_t max_
       return unwind(map, [&](size_t c) { return static_cast<size_t>(parent_[c]); }, start, goal, cur.g);
     ++expansions;
     ++expansions_;
-    trav_.for_each_neighbour(cur.cell, [&](size_t n, double step_m) {
-      const double ng = cur.g + trav_.step_cost(cur.cell, n, step_m);
+    const double penalty_here = trav_.proximity_penalty(cur.cell);
+    trav_.for_each_neighbour_local(cur.cell, [&](size_t n, double step_m, int64_t x, int64_t y, int64_t z) {
+      // step_cost(cur.cell, n, step_m), with the current cell's penalty looked up once.
+      const double ng = cur.g + step_m * (1.0 + 0.5 * (penalty_here + trav_.proximity_penalty(n)));
       if (seen(n) && g_[n] <= ng) return;
       stamp_[n] = generation_;
       g_[n] = ng;
       parent_[n] = static_cast<uint32_t>(cur.cell);
-      open.push({ng + heuristic_weight * (map.center_W(n) - goal_W).norm(), ng, n});
+      open.push({ng + heuristic_weight * (map.center_W_of_local(x, y, z) - goal_W).norm(), ng, n});
     });
   }
   return std::nullopt;

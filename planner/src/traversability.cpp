@@ -41,6 +41,14 @@ TraversabilityMap::TraversabilityMap(const OccupancyMap& map, const Config& conf
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
         step_m_[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 3)] = res * std::sqrt(dx * dx + dy * dy + dz * dz);
+  // The penalty depends on the cell only through its cache code (clearance
+  // in cm): a table makes the A* inner loop a lookup.
+  const double span = comfort_m_ - clearance_m_;
+  for (int code = 0; code < 256; ++code) {
+    const double clearance = code >= 2 ? 0.01 * (code - 2) : 0.0;
+    penalty_by_code_[code] =
+        span <= 0.0 ? 0.0 : config_.proximity_cost * std::clamp((comfort_m_ - clearance) / span, 0.0, 1.0);
+  }
 }
 
 void TraversabilityMap::invalidate() {
@@ -134,13 +142,9 @@ bool TraversabilityMap::compute_floor(size_t cell) const {
   return (floor_along(1, 0) && floor_along(-1, 0)) || (floor_along(0, 1) && floor_along(0, -1));
 }
 
-uint8_t TraversabilityMap::cached(size_t cell) const {
-  uint8_t& c = cache_[cell];
-  if (c == 0) {
-    const double clearance = compute_clearance(cell);
-    c = clearance > 0.0 ? static_cast<uint8_t>(2 + std::lround(100.0 * clearance)) : 1;
-  }
-  return c;
+uint8_t TraversabilityMap::compute_code(size_t cell) const {
+  const double clearance = compute_clearance(cell);
+  return clearance > 0.0 ? static_cast<uint8_t>(2 + std::lround(100.0 * clearance)) : 1;
 }
 
 bool TraversabilityMap::is_traversable(size_t cell) const { return cached(cell) >= 2; }
@@ -150,11 +154,6 @@ double TraversabilityMap::clearance_m(size_t cell) const {
   return c >= 2 ? 0.01 * (c - 2) : 0.0;
 }
 
-double TraversabilityMap::proximity_penalty(size_t cell) const {
-  const double span = comfort_m_ - clearance_m_;
-  if (span <= 0.0) return 0.0;
-  return config_.proximity_cost * std::clamp((comfort_m_ - clearance_m(cell)) / span, 0.0, 1.0);
-}
 
 bool TraversabilityMap::supported(size_t cell) const {
   // The footprint must stand on floor all round, not on the top of a wall:

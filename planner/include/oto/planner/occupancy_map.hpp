@@ -78,6 +78,9 @@ class OccupancyMap {
   // The dense grid is indexed in the map frame M; convert with these.
   const VoxelGrid& grid() const { return grid_; }
   Eigen::Vector3d center_W(size_t index) const { return grid_.center(index) - shift_M_W_; }
+  Eigen::Vector3d center_W_of_local(int64_t x, int64_t y, int64_t z) const {
+    return grid_.center_of_local(x, y, z) - shift_M_W_;
+  }
   std::optional<size_t> index_W(const Eigen::Vector3d& p_W) const {
     return grid_.index((p_W + shift_M_W_).cast<float>());
   }

@@ -60,7 +60,7 @@ class TraversabilityMap {
   double hard_clearance_m() const { return clearance_m_; }
   // Extra cost per metre of crossing a cell: 0 at comfort clearance or
   // more, proximity_cost at the hard clearance.
-  double proximity_penalty(size_t cell) const;
+  double proximity_penalty(size_t cell) const { return penalty_by_code_[cached(cell)]; }
   // Cost of a step of length_m between neighbouring traversable cells a and
   // b (the mean penalty of its ends: the cost does not depend on direction).
   double step_cost(size_t a, size_t b, double length_m) const {
@@ -80,13 +80,24 @@ class TraversabilityMap {
 
   // Traversable neighbours of a traversable floor cell: f(neighbour, step length in m).
   template <class F>
-  void for_each_neighbour(size_t cell, F&& f) const;
+  void for_each_neighbour(size_t cell, F&& f) const {
+    for_each_neighbour_local(cell, [&](size_t n, double step_m, int64_t, int64_t, int64_t) { f(n, step_m); });
+  }
+  // The same, also passing the neighbour's local grid coordinates:
+  // f(neighbour, step length in m, x, y, z).
+  template <class F>
+  void for_each_neighbour_local(size_t cell, F&& f) const;
 
  private:
   double compute_clearance(size_t cell) const;  // 0 if not traversable
   bool supported(size_t cell) const;
   bool compute_floor(size_t cell) const;
-  uint8_t cached(size_t cell) const;
+  uint8_t cached(size_t cell) const {
+    uint8_t& c = cache_[cell];
+    if (c == 0) c = compute_code(cell);
+    return c;
+  }
+  uint8_t compute_code(size_t cell) const;
   bool is_known_floor(int64_t x, int64_t y, int64_t z) const;
 
   const OccupancyMap& map_;
@@ -106,10 +117,11 @@ class TraversabilityMap {
   mutable std::vector<uint32_t> bfs_stamp_;   // scratch of on_ground_of_size (generation stamps)
   mutable uint32_t bfs_generation_ = 0;
   std::array<double, 63> step_m_;         // step lengths by (dx, dy, dz) offset, |dz| <= 3
+  std::array<double, 256> penalty_by_code_;  // proximity_penalty by cache_ code
 };
 
 template <class F>
-void TraversabilityMap::for_each_neighbour(size_t cell, F&& f) const {
+void TraversabilityMap::for_each_neighbour_local(size_t cell, F&& f) const {
   const auto& g = map_.grid();
   const auto l = g.local(cell);
   for (int dy = -1; dy <= 1; ++dy)
@@ -121,7 +133,7 @@ void TraversabilityMap::for_each_neighbour(size_t cell, F&& f) const {
         if (!g.contains_local(l.x() + dx, l.y() + dy, l.z() + dz)) continue;
         const size_t n = g.index_of_local(l.x() + dx, l.y() + dy, l.z() + dz);
         if (is_traversable(n)) {
-          f(n, step_m_[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 3)]);
+          f(n, step_m_[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 3)], l.x() + dx, l.y() + dy, l.z() + dz);
           break;
         }
       }

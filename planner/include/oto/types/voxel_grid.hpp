@@ -54,7 +54,9 @@ class VoxelGrid {
   }
   Eigen::Vector3d center(size_t index) const {
     const auto i = static_cast<int64_t>(index);
-    const int64_t x = i % dims_.x(), y = (i / dims_.x()) % dims_.y(), z = i / (dims_.x() * dims_.y());
+    return center_of_local(i % dims_.x(), (i / dims_.x()) % dims_.y(), i / (dims_.x() * dims_.y()));
+  }
+  Eigen::Vector3d center_of_local(int64_t x, int64_t y, int64_t z) const {
     return (Eigen::Vector3d(x + first_.x(), y + first_.y(), z + first_.z()).array() + 0.5) * voxel_m_;
   }
 
