@@ -59,22 +59,32 @@ double dtw_per_point(const std::vector<Eigen::Vector2d>& a, const std::vector<Ei
   return prev[m] / static_cast<double>(std::max(n, m));
 }
 
-// Length from the point of the path nearest p (in the plane) to its end, and
-// how far p is from the path.
-std::pair<double, double> remaining_and_offset(const Path& path, const Eigen::Vector3d& p) {
+// The point of the path nearest p (in the plane): how far p is from it, the
+// length from it to the path's end, and where it is (on the segment ending
+// at waypoint `next`).
+struct PathProjection {
+  double offset_m = kInf;
+  double remaining_m = 0.0;
+  size_t next = 0;
+  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();
+};
+
+PathProjection project_on_path(const Path& path, const Eigen::Vector3d& p) {
   const auto& w = path.waypoints_W;
-  double best_d = kInf, remaining = 0.0;
+  PathProjection best;
   for (size_t k = 1; k < w.size(); ++k) {
     const Eigen::Vector2d a = w[k - 1].head<2>(), b = w[k].head<2>(), q = p.head<2>();
     const double len = (b - a).norm();
     const double t = len > 0.0 ? std::clamp((q - a).dot(b - a) / (len * len), 0.0, 1.0) : 0.0;
     const double d = (a + t * (b - a) - q).norm();
-    if (d >= best_d) continue;
-    best_d = d;
-    remaining = (1.0 - t) * len;
-    for (size_t j = k + 1; j < w.size(); ++j) remaining += (w[j] - w[j - 1]).norm();
+    if (d >= best.offset_m) continue;
+    best.offset_m = d;
+    best.next = k;
+    best.point_W = w[k - 1] + t * (w[k] - w[k - 1]);
+    best.remaining_m = (1.0 - t) * len;
+    for (size_t j = k + 1; j < w.size(); ++j) best.remaining_m += (w[j] - w[j - 1]).norm();
   }
-  return {remaining, best_d};
+  return best;
 }
 
 }  // namespace
@@ -108,6 +118,7 @@ GbpPlanner::GbpPlanner(const Config& config, const Pose2_5& start)
     : config_(config),
       map_((config.validate(), OccupancyMap::for_start(config.map, start.position_W.z()))),
       trav_(map_, config.traversability),
+      search_(trav_),
       gain_(map_, config.gain),
       rng_(config.seed),
       frontier_gain_m3_(config.frontier_unknown_fraction * gain_.region_volume_m3()),
@@ -253,7 +264,7 @@ std::optional<Path> GbpPlanner::local_step(PlanResult& result) {
     previous = add_global(local_.vertex(best_path_[k]).cell, previous);
   result.selected_viewpoints = best_path_.size() - 1;
   result.tour_gain = exploration_gain(best_path_.back());
-  return drive_path(trav_, prefix.points_W);
+  return improved_path(prefix.points_W);
 }
 
 std::optional<Path> GbpPlanner::global_step(int robot_vertex, PlanResult& result) {
@@ -286,15 +297,37 @@ std::optional<Path> GbpPlanner::global_step(int robot_vertex, PlanResult& result
     std::vector<Eigen::Vector3d> points;
     for (int v : chain) points.push_back(global_.vertex(v).base_W);
     result.tour_gain = best_value;
-    return drive_path(trav_, points);
+    return improved_path(points);
   }
   return std::nullopt;
 }
 
+Path GbpPlanner::improved_path(const std::vector<Eigen::Vector3d>& points_W) {
+  const double res = map_.resolution_m();
+  std::vector<Eigen::Vector3d> dense{points_W.front()};
+  for (size_t k = 1; k < points_W.size(); ++k) {
+    const auto a = trav_.floor_near(points_W[k - 1] + Eigen::Vector3d(0, 0, res), 2.0 * res, 0.0);
+    const auto b = trav_.floor_near(points_W[k] + Eigen::Vector3d(0, 0, res), 2.0 * res, 0.0);
+    // A leg is a graph edge (at most a few metres): a small search suffices.
+    const auto leg = a && b ? search_.astar(*a, *b, 20'000) : std::nullopt;
+    if (leg && leg->cells.size() > 2)
+      for (size_t c = 1; c + 1 < leg->cells.size(); ++c) dense.push_back(trav_.base_W(leg->cells[c]));
+    dense.push_back(points_W[k]);
+  }
+  return drive_path(trav_, dense);
+}
+
 bool GbpPlanner::following(const Pose2_5& robot, double t_s) const {
   if (current_.waypoints_W.size() < 2 || t_s > current_deadline_s_) return false;
-  const auto [remaining, offset] = remaining_and_offset(current_, robot.position_W);
-  return offset <= kOffPath_m && remaining > config_.replan_remaining_m;
+  const PathProjection at = project_on_path(current_, robot.position_W);
+  if (at.offset_m > kOffPath_m || at.remaining_m <= config_.replan_remaining_m) return false;
+  // The path was checked on the map it was planned on; what the robot has
+  // seen since may block it (obstacles unseen then counted as free).
+  const auto& w = current_.waypoints_W;
+  if (!edge_traversable(trav_, at.point_W, w[at.next])) return false;
+  for (size_t j = at.next + 1; j < w.size(); ++j)
+    if (!edge_traversable(trav_, w[j - 1], w[j])) return false;
+  return true;
 }
 
 void GbpPlanner::commit(Path path, double t_s, std::string mode) {

@@ -28,6 +28,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "oto/planner/graph_search.hpp"
 #include "oto/planner/ground_graph.hpp"
 #include "oto/planner/occupancy_map.hpp"
 #include "oto/planner/planner.hpp"
@@ -106,11 +107,16 @@ class GbpPlanner : public Planner {
   void refresh_frontiers();
   double gain_at(size_t cell);
   bool following(const Pose2_5& robot, double t_s) const;
+  // The drive along a chain of graph vertices (floor positions), each leg
+  // re-routed by the proximity-costed A* (GBP's path improvement for safety:
+  // graph edges keep only the hard clearance).
+  Path improved_path(const std::vector<Eigen::Vector3d>& points_W);
   void commit(Path path, double t_s, std::string mode);
 
   Config config_;
   OccupancyMap map_;
   TraversabilityMap trav_;
+  PathSearch search_;
   VolumetricGain gain_;
   std::mt19937_64 rng_;
   double frontier_gain_m3_;
