@@ -397,6 +397,11 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
                        t_s - global_commit_time_s_ < 90.0;
     if (!valid) global_commit_.reset();
   }
+  // The global tour was ordered before the commitment was checked: its next
+  // subspace may be the one just accepted as covered (no goal any more).
+  if (global_goal &&
+      !(subspaces_.goal(*global_goal) && subspaces_.state(*global_goal) == SubspaceState::kExploring))
+    global_goal.reset();
   // Commit to the first viewpoint until it is reached (or 20 s pass, or it
   // becomes unreachable): the randomized covers and the open tour's free end
   // differ from cycle to cycle, and following a new first stop every second
