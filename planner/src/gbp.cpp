@@ -25,6 +25,8 @@ constexpr double kResample_m = 0.5;         // path sampling for the direction d
 constexpr double kFrontierReached_m = 1.0;  // a frontier the robot stands on is explored
 constexpr double kOffPath_m = 2.0;          // farther from its path, the robot replans
 constexpr double kMinSpeed_mps = 1.0;       // a path is given length / this + 10 s to be driven
+constexpr size_t kReconnectExpansions = 400'000;  // as the hierarchical planner's global legs
+constexpr size_t kReconnectStride = 5;      // a grid route joins the graph every this many cells
 
 // Points every step_m along a polyline (in the plane), both ends included.
 std::vector<Eigen::Vector2d> resample(const std::vector<Eigen::Vector2d>& pts, double step_m) {
@@ -283,7 +285,7 @@ std::optional<Path> GbpPlanner::global_step(int robot_vertex, PlanResult& result
                            std::exp(-config_.length_penalty_per_m * sp.distance_m[f]);
       if (best < 0 || value > best_value) best = f, best_value = value;
     }
-    if (best < 0) return std::nullopt;
+    if (best < 0) break;
     // Edges are re-checked on the current map; blocked ones are dropped.
     const std::vector<int> chain = sp.path_to(best);
     bool blocked = false;
@@ -298,6 +300,39 @@ std::optional<Path> GbpPlanner::global_step(int robot_vertex, PlanResult& result
     for (int v : chain) points.push_back(global_.vertex(v).base_W);
     result.tour_gain = best_value;
     return improved_path(points);
+  }
+  return reconnect(robot_vertex, result);
+}
+
+std::optional<Path> GbpPlanner::reconnect(int robot_vertex, PlanResult& result) {
+  // No frontier vertex is connected to the robot any more (blocked edges
+  // were dropped). Try the grid, best value by straight-line distance first;
+  // a route found joins the graph, a frontier the grid cannot reach either
+  // is out of the robot's reach and dropped.
+  const GroundGraph::Vertex robot = global_.vertex(robot_vertex);  // a copy: the graph grows below
+  auto value = [&](int f) {
+    return gain_at(global_.vertex(f).cell) *
+           std::exp(-config_.length_penalty_per_m * (global_.vertex(f).base_W - robot.base_W).norm());
+  };
+  std::vector<std::pair<double, int>> ranked;
+  for (int f : frontiers_) ranked.emplace_back(-value(f), f);
+  std::stable_sort(ranked.begin(), ranked.end());
+  for (size_t k = 0; k < ranked.size(); ++k) {
+    const int f = ranked[k].second;
+    const auto route = search_.astar(robot.cell, global_.vertex(f).cell, kReconnectExpansions);
+    if (!route) {
+      std::erase(frontiers_, f);
+      continue;
+    }
+    std::vector<Eigen::Vector3d> points;
+    int previous = robot_vertex;
+    for (size_t c = 0; c < route->cells.size(); ++c) {
+      points.push_back(trav_.base_W(route->cells[c]));
+      if (c % kReconnectStride == 0 || c + 1 == route->cells.size())
+        previous = add_global(route->cells[c], previous);
+    }
+    result.tour_gain = -ranked[k].first;
+    return drive_path(trav_, points);
   }
   return std::nullopt;
 }

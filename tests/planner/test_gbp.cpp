@@ -225,6 +225,58 @@ TEST(Gbp, GlobalGraphRoutesBackToAFrontier) {
   EXPECT_LT(nearest, 1e-9);
 }
 
+// The corridor of GlobalGraphRoutesBackToAFrontier, driven west to x = -30,
+// then a wall across it at x = -15 comes into view, leaving a gap of
+// gap_m at y = 4 (none if 0). The global graph's edges through the wall are
+// blocked.
+struct WalledCorridor {
+  Corridor c{-48.0, 0.0};
+  GbpPlanner planner{c.config, at(0)};
+  PlanResult last;
+  explicit WalledCorridor(double gap_m) {
+    c.map_into(planner);
+    planner.plan(at(0), 0.0);
+    double t = 1.0;
+    for (double x = -3.0; x >= -30.0; x -= 3.0) planner.plan(at(x), t++);
+    testing::AnalyticWorld walled = c.world;
+    walled.boxes.emplace_back(Eigen::Vector3d(-15.15, -0.3, 0), Eigen::Vector3d(-14.85, 4.0 - gap_m, 3));
+    for (double x : {-17.0, -13.0}) planner.add_scan(testing::lidar_scan(walled, {x, 2.0, 0.75}, 4.0, 720));
+    last = planner.plan(at(-30), t);
+  }
+};
+
+// The graph no longer reaches the frontiers: a route on the grid does, through
+// the gap, and joins the graph.
+TEST(Gbp, BlockedGraphIsReconnectedOnTheGrid) {
+  WalledCorridor w(1.5);
+  const PlanResult& r = w.last;
+  ASSERT_EQ(r.status, PlanStatus::kExploring);
+  ASSERT_EQ(r.mode, "global");
+  expect_drivable(w.planner, r.path);
+  EXPECT_GT(r.path.waypoints_W.back().x(), 0.0);
+  // Where it crosses the wall's plane: in the gap (y in [2.5, 4]).
+  int crossings = 0;
+  const auto& w_W = r.path.waypoints_W;
+  for (size_t k = 1; k < w_W.size(); ++k) {
+    const Eigen::Vector3d &a = w_W[k - 1], &b = w_W[k];
+    if ((a.x() + 15.0) * (b.x() + 15.0) > 0.0 || a.x() == b.x()) continue;
+    const double y = a.y() + (b.y() - a.y()) * (-15.0 - a.x()) / (b.x() - a.x());
+    EXPECT_GT(y, 2.5) << k;
+    ++crossings;
+  }
+  EXPECT_EQ(crossings, 1);
+  ASSERT_FALSE(w.planner.frontiers().empty());
+}
+
+// Walled off completely, the frontiers are out of reach: dropped, and the
+// exploration is done (not stuck).
+TEST(Gbp, UnreachableFrontiersAreDropped) {
+  WalledCorridor w(0.0);
+  EXPECT_EQ(w.last.status, PlanStatus::kDone);
+  EXPECT_EQ(w.last.mode, "done");
+  EXPECT_TRUE(w.planner.frontiers().empty());
+}
+
 TEST(Gbp, FullyKnownRoomIsDone) {
   testing::AnalyticWorld w;
   w.add_room(0, 0, 8, 6, 3.0);

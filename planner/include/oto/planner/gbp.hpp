@@ -100,6 +100,8 @@ class GbpPlanner : public Planner {
   double direction_distance_m(const std::vector<int>& path) const;
   std::optional<Path> local_step(PlanResult& result);
   std::optional<Path> global_step(int robot_vertex, PlanResult& result);
+  // A grid route to a frontier the graph no longer connects (or dropping it).
+  std::optional<Path> reconnect(int robot_vertex, PlanResult& result);
   // Global graph upkeep.
   int add_global(size_t cell, int previous);
   void add_trajectory_vertex(size_t cell);
