@@ -200,9 +200,8 @@ Path ExplorationPlanner::smooth(const std::vector<size_t>& cells) const {
   // Round the corners the string pulling left, keeping arcs where the body
   // has room to spare: the follower then keeps its speed through turns.
   const double arc_clearance = std::min(comfort, trav_.hard_clearance_m() + 0.15);
-  const double res = map_.resolution_m();
   return round_corners(path, CornerRounding{}, [&](const Eigen::Vector3d& p) {
-    const auto cell = trav_.floor_near(p + Eigen::Vector3d(0, 0, res), 2.0 * res, 0.0);
+    const auto cell = trav_.floor_under(p);
     return cell && trav_.clearance_m(*cell) >= arc_clearance;
   });
 }

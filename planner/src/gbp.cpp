@@ -338,11 +338,10 @@ std::optional<Path> GbpPlanner::reconnect(int robot_vertex, PlanResult& result) 
 }
 
 Path GbpPlanner::improved_path(const std::vector<Eigen::Vector3d>& points_W) {
-  const double res = map_.resolution_m();
   std::vector<Eigen::Vector3d> dense{points_W.front()};
   for (size_t k = 1; k < points_W.size(); ++k) {
-    const auto a = trav_.floor_near(points_W[k - 1] + Eigen::Vector3d(0, 0, res), 2.0 * res, 0.0);
-    const auto b = trav_.floor_near(points_W[k] + Eigen::Vector3d(0, 0, res), 2.0 * res, 0.0);
+    const auto a = trav_.floor_under(points_W[k - 1]);
+    const auto b = trav_.floor_under(points_W[k]);
     // A leg is a graph edge (at most a few metres): a small search suffices.
     const auto leg = a && b ? search_.astar(*a, *b, 20'000) : std::nullopt;
     if (leg && leg->cells.size() > 2)

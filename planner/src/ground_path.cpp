@@ -10,12 +10,6 @@ namespace oto::planner {
 
 namespace {
 
-// Cells under a point of a straight edge: floor within a cell of its height.
-std::optional<size_t> floor_under(const TraversabilityMap& trav, const Eigen::Vector3d& p_W) {
-  const double res = trav.map().resolution_m();
-  return trav.floor_near(p_W + Eigen::Vector3d(0, 0, res), 2.0 * res, 0.0);
-}
-
 // Smallest obstacle clearance of the floor under the straight segment
 // (sampled every half cell), capped at the comfort clearance; 0 if a point
 // of it is not over traversable floor.
@@ -25,7 +19,7 @@ double clearance_along(const TraversabilityMap& trav, const Eigen::Vector3d& a_W
   const int steps = std::max(1, static_cast<int>(std::ceil((b_W - a_W).norm() / (0.5 * res))));
   double least = trav.comfort_clearance_m();
   for (int i = 0; i <= steps; ++i) {
-    const auto cell = floor_under(trav, a_W + (b_W - a_W) * (static_cast<double>(i) / steps));
+    const auto cell = trav.floor_under(a_W + (b_W - a_W) * (static_cast<double>(i) / steps));
     if (!cell) return 0.0;
     least = std::min(least, trav.clearance_m(*cell));
   }
@@ -63,7 +57,7 @@ Path drive_path(const TraversabilityMap& trav, const std::vector<Eigen::Vector3d
   // then keeps its speed through turns without grazing anything.
   const double arc_clearance = std::min(trav.comfort_clearance_m(), trav.hard_clearance_m() + 0.15);
   return round_corners(pulled, CornerRounding{}, [&](const Eigen::Vector3d& p) {
-    const auto cell = floor_under(trav, p);
+    const auto cell = trav.floor_under(p);
     return cell && trav.clearance_m(*cell) >= arc_clearance;
   });
 }

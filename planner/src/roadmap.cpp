@@ -13,8 +13,7 @@ bool straight_traversable(const TraversabilityMap& trav, const Eigen::Vector3d& 
   const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * res))));
   for (int i = 0; i <= steps; ++i) {
     const Eigen::Vector3d p = a_W + (b_W - a_W) * (static_cast<double>(i) / steps);
-    // Floor within a cell above or below the interpolated height.
-    const auto cell = trav.floor_near(p + Eigen::Vector3d(0, 0, res), 2.0 * res, 0.0);
+    const auto cell = trav.floor_under(p);
     if (!cell || trav.clearance_m(*cell) < min_clearance_m) return false;
   }
   return true;

@@ -72,6 +72,12 @@ class TraversabilityMap {
   // Highest traversable floor cell in the column under p_W within max_drop_m,
   // else within radius_m horizontally (nearest first), else nullopt.
   std::optional<size_t> floor_near(const Eigen::Vector3d& p_W, double max_drop_m, double radius_m) const;
+  // Traversable floor within a cell above or below p_W's height, in its
+  // column (a point of a straight edge between floor positions).
+  std::optional<size_t> floor_under(const Eigen::Vector3d& p_W) const {
+    const double res = map_.resolution_m();
+    return floor_near(p_W + Eigen::Vector3d(0, 0, res), 2.0 * res, 0.0);
+  }
 
   // True if the traversable cells connected to `cell` number at least
   // min_cells: tells the ground from islands (the tops of boxes and walls are
