@@ -383,12 +383,13 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   if (global_commit_) {
     const auto g = subspaces_.goal(*global_commit_);
     const bool still_exploring = g && subspaces_.state(*global_commit_) == SubspaceState::kExploring;
-    const bool reached = still_exploring && (trav_.base_W(*g) - base).norm() <= 2.0;
+    const bool reached =
+        still_exploring && (trav_.base_W(*g) - base).norm() <= config_.subspaces.reached_radius_m;
     // Arrived and the cell is still exploring: what is left there cannot be
     // resolved from the ground (sending the robot back would loop). Its open
     // frontiers count as looked at, although not all were in line of sight.
     if (reached) {
-      subspaces_.accept_as_covered(*global_commit_);
+      subspaces_.accept_as_covered(*global_commit_, base);
       for (const FrontierCluster& f : open_clusters)
         if (subspaces_.cell_of(f.lowest_W) == global_commit_) inspection_.close(f.cells.begin(), f.cells.end());
     }

@@ -9,6 +9,7 @@ void Subspaces::Config::validate() const {
   if (!(cell_size_m > 0.0)) throw std::invalid_argument("cell_size_m: must be > 0");
   if (!(cell_height_m > 0.0)) throw std::invalid_argument("cell_height_m: must be > 0");
   if (!(min_gain > 0.0)) throw std::invalid_argument("min_gain: must be > 0");
+  if (!(reached_radius_m > 0.0)) throw std::invalid_argument("reached_radius_m: must be > 0");
 }
 
 Subspaces::Subspaces(const Eigen::AlignedBox3d& bounds_W, const Config& config)
@@ -24,6 +25,7 @@ Subspaces::Subspaces(const Eigen::AlignedBox3d& bounds_W, const Config& config)
   goal_.assign(n, std::nullopt);
   goal_gain_.assign(n, 0.0);
   unreachable_.assign(n, 0);
+  given_up_at_W_.assign(n, {});
 }
 
 std::optional<size_t> Subspaces::cell_of(const Eigen::Vector3d& p_W) const {
@@ -59,7 +61,7 @@ void Subspaces::update_from_local(const LocalViewpoints& local, double inner_mar
   }
   for (const Viewpoint& v : local.viewpoints) {
     const auto c = cell_of(v.base_W);
-    if (!c || !judged[*c] || v.gain < config_.min_gain) continue;
+    if (!c || !judged[*c] || v.gain < config_.min_gain || given_up_near(*c, v.base_W)) continue;
     state_[*c] = SubspaceState::kExploring;
     unreachable_[*c] = 0;
     if (v.gain > goal_gain_[*c]) {
@@ -82,7 +84,8 @@ void Subspaces::update_from_frontiers(const std::vector<FrontierCluster>& open_c
     const auto c = cell_of(f.lowest_W);
     if (!c) continue;
     const auto floor = trav.floor_near(f.lowest_W, 2.0, 6.0);
-    if (!floor || !trav.on_ground_of_size(*floor, kMinGroundCells)) continue;
+    if (!floor || !trav.on_ground_of_size(*floor, kMinGroundCells) || given_up_near(*c, trav.base_W(*floor)))
+      continue;
     reachable.push_back({*c, *floor, f.cells.size()});
     open_cells[*c] += f.cells.size();
   }
@@ -95,10 +98,18 @@ void Subspaces::update_from_frontiers(const std::vector<FrontierCluster>& open_c
   }
 }
 
-void Subspaces::accept_as_covered(size_t cell) {
+void Subspaces::accept_as_covered(size_t cell, const Eigen::Vector3d& robot_W) {
   state_[cell] = SubspaceState::kCovered;
   goal_[cell].reset();
   goal_gain_[cell] = 0.0;
+  if (!given_up_near(cell, robot_W)) given_up_at_W_[cell].push_back(robot_W);
+}
+
+bool Subspaces::given_up_near(size_t cell, const Eigen::Vector3d& p_W) const {
+  const double r2 = config_.reached_radius_m * config_.reached_radius_m;
+  for (const Eigen::Vector3d& q : given_up_at_W_[cell])
+    if ((q - p_W).squaredNorm() <= r2) return true;
+  return false;
 }
 
 std::vector<size_t> Subspaces::exploring() const {

@@ -71,10 +71,11 @@ void read_selection(const Section& s, planner::SelectionConfig& c) {
 }
 
 void read_subspaces(const Section& s, planner::Subspaces::Config& c) {
-  s.allow_only({"cell_size_m", "cell_height_m", "min_gain"});
+  s.allow_only({"cell_size_m", "cell_height_m", "min_gain", "reached_radius_m"});
   s.maybe("cell_size_m", c.cell_size_m);
   s.maybe("cell_height_m", c.cell_height_m);
   s.maybe("min_gain", c.min_gain);
+  s.maybe("reached_radius_m", c.reached_radius_m);
   validate_in(s, c);
 }
 

@@ -96,6 +96,38 @@ TEST(Subspaces, OpenReachableFrontiersKeepACellExploringWhereverTheRobotIs) {
   EXPECT_EQ(subspaces.state(*cell), SubspaceState::kCovered);
 }
 
+// Garage oto seed 3 stood still for 60 s: the robot reached a cell's goal,
+// the cell was accepted as covered, and the same frontiers reopened it with
+// the goal where the robot stood, every other cycle. Once given up at a
+// spot, a cell takes no goal within reached_radius_m of it; other evidence
+// elsewhere in the cell still reopens it.
+TEST(Subspaces, NoGoalWhereTheRobotAlreadyGaveUp) {
+  const MappedRoom room;
+  const auto clusters = cluster_frontiers(room.map, room.frontiers, 8);
+  ASSERT_FALSE(clusters.empty());
+  Subspaces subspaces(kBounds, Subspaces::Config{});
+  subspaces.update_from_frontiers(clusters, room.trav, 0);
+  const auto cell = subspaces.cell_of(clusters.front().lowest_W);
+  ASSERT_TRUE(cell && subspaces.goal(*cell));
+  // Standing on the goal, the robot gives up on the cell.
+  const Eigen::Vector3d at_goal = room.trav.base_W(*subspaces.goal(*cell));
+  subspaces.accept_as_covered(*cell, at_goal);
+  EXPECT_TRUE(subspaces.given_up_near(*cell, at_goal + Eigen::Vector3d(1.0, 1.0, 0.0)));
+  EXPECT_FALSE(subspaces.given_up_near(*cell, at_goal + Eigen::Vector3d(2.5, 0.0, 0.0)));
+  // The same frontiers do not reopen it with the same goal.
+  subspaces.update_from_frontiers(clusters, room.trav, 0);
+  if (subspaces.goal(*cell)) {
+    EXPECT_GT((room.trav.base_W(*subspaces.goal(*cell)) - at_goal).norm(), 2.0);
+  }
+  // Given up somewhere else, the first goal would still be set.
+  Subspaces other(kBounds, Subspaces::Config{});
+  other.update_from_frontiers(clusters, room.trav, 0);
+  other.accept_as_covered(*cell, at_goal + Eigen::Vector3d(0.0, 0.0, 3.5));  // the deck above
+  other.update_from_frontiers(clusters, room.trav, 0);
+  ASSERT_EQ(other.state(*cell), SubspaceState::kExploring);
+  EXPECT_LT((room.trav.base_W(*other.goal(*cell)) - at_goal).norm(), 1e-9);
+}
+
 TEST(Subspaces, ATallClusterIsReachedFromItsLowestCell) {
   // A doorway's cluster runs from the floor to above the walls: its centroid
   // hangs 2.6 m up, more than the 2 m a floor may lie below a goal.

@@ -22,6 +22,7 @@ class Subspaces {
     double cell_size_m = 6.0;     // TARE: horizon / 5
     double cell_height_m = 10.0;  // one layer for single-level worlds; deck spacing for garages
     double min_gain = 15.0;       // a viewpoint at least this good keeps its cell exploring
+    double reached_radius_m = 2.0;  // a goal this close to the robot is reached
     void validate() const;
   };
   Subspaces(const Eigen::AlignedBox3d& bounds_W, const Config& config);
@@ -38,9 +39,16 @@ class Subspaces {
   void update_from_frontiers(const std::vector<FrontierCluster>& open_clusters, const TraversabilityMap& trav,
                              size_t reopen_margin_cells);
   void mark_unreachable(size_t cell) { unreachable_[cell] = 1; }
-  // The robot stood at the cell's goal: covered until new evidence reopens it
-  // (the planner also closes the cell's open frontiers).
-  void accept_as_covered(size_t cell);
+  // The robot stood at the cell's goal (at robot_W) and its scans from there
+  // resolved nothing more: covered until new evidence reopens it (the planner
+  // also closes the cell's open frontiers). A goal within reached_radius_m
+  // of where the robot gave up is not set again: it would send the robot to
+  // where it already stands (the frontiers there are beyond what the ground
+  // lets it see), and the cell would flip between covered and exploring
+  // with the robot standing still.
+  void accept_as_covered(size_t cell, const Eigen::Vector3d& robot_W);
+  // True if the robot gave up on `cell` within reached_radius_m of p_W.
+  bool given_up_near(size_t cell, const Eigen::Vector3d& p_W) const;
 
   size_t size() const { return state_.size(); }
   SubspaceState state(size_t cell) const { return state_[cell]; }
@@ -61,6 +69,7 @@ class Subspaces {
   std::vector<std::optional<size_t>> goal_;
   std::vector<double> goal_gain_;
   std::vector<uint8_t> unreachable_;
+  std::vector<std::vector<Eigen::Vector3d>> given_up_at_W_;  // per cell: where the robot accepted it
   static constexpr size_t kMinGroundCells = 200;  // 18 m² at 0.3 m: not the top of a box or a wall
 };
 
