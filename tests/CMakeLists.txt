@@ -42,6 +42,11 @@ if(OTO_BUILD_BENCHMARKS)
   add_executable(bench_sim bench/bench_sim.cpp)
   target_link_libraries(bench_sim PRIVATE oto_sim benchmark::benchmark oto_warnings)
   target_compile_definitions(bench_sim PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # Harness timing (not google-benchmark): one replay of a route, medians per cycle.
+  add_executable(bench_frontier bench/bench_frontier.cpp)
+  target_include_directories(bench_frontier PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
+  target_link_libraries(bench_frontier PRIVATE oto_app_config oto_sim oto_planner oto_warnings)
+  target_compile_definitions(bench_frontier PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 oto_test(test_ground_truth sim/test_ground_truth.cpp)
 

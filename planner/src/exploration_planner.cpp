@@ -86,8 +86,11 @@ void ExplorationPlanner::add_scan(const Scan& scan) {
   const std::vector<size_t>& changed =
       map_.insert_from_vehicle(scan, config_.viewpoints.sensor_height_m, config_.traversability.footprint_radius_m,
                                config_.traversability.body_height_m);
-  if (config_.oto.selective_frontiers)
+  if (config_.oto.selective_frontiers) {
     changed_since_plan_.insert(changed_since_plan_.end(), changed.begin(), changed.end());
+    const std::vector<size_t>& occupancy = map_.occupancy_changes();
+    occupancy_changed_since_plan_.insert(occupancy_changed_since_plan_.end(), occupancy.begin(), occupancy.end());
+  }
   trav_.note_last_insert();
   coverage_.update(scan);
 }
@@ -102,8 +105,9 @@ void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, PlanRe
     // neighbours) are re-checked; the window's frontiers are then read off
     // the tracker's set, which equals the full detector's (tested, and
     // counted in runs with measure_full_frontier).
-    tracker_.update(map_, changed_since_plan_);
+    tracker_.update(map_, changed_since_plan_, occupancy_changed_since_plan_);
     changed_since_plan_.clear();
+    occupancy_changed_since_plan_.clear();
     inside = tracker_.cells_in(window);
   } else {
     // TARE's full detection: every cell of the window, every cycle.

@@ -8,14 +8,15 @@
 
 namespace oto::planner {
 
-void FrontierTracker::update(const OccupancyMap& map, const std::vector<size_t>& changed) {
+void FrontierTracker::update(const OccupancyMap& map, const std::vector<size_t>& changed,
+                             const std::vector<size_t>& occupancy_changed) {
   if (map_ == nullptr) {
     map_ = &map;
     flags_.assign(map.grid().size(), 0);
   } else if (map_ != &map) {
     throw std::invalid_argument("FrontierTracker::update: a tracker follows one map only");
   }
-  collect_candidates(map, changed);
+  collect_candidates(map, changed, occupancy_changed);
   const auto& g = map.grid();
   added_.clear();
   removed_.clear();
@@ -31,19 +32,29 @@ void FrontierTracker::update(const OccupancyMap& map, const std::vector<size_t>&
   if (!added_.empty() || !removed_.empty()) merge_changes();
 }
 
-// The union of the changed cells' blocks, each cell once: the queued bit
-// de-duplicates without sorting (neighbouring changed cells share most of
-// their blocks) and is cleared again as the candidates are evaluated.
-void FrontierTracker::collect_candidates(const OccupancyMap& map, const std::vector<size_t>& changed) {
+// The union of the changed cells' dependents, each cell once: the queued
+// bit de-duplicates without sorting (neighbouring changed cells share most
+// of them) and is cleared again as the candidates are evaluated.
+void FrontierTracker::collect_candidates(const OccupancyMap& map, const std::vector<size_t>& changed,
+                                         const std::vector<size_t>& occupancy_changed) {
   candidates_.clear();
   const auto& g = map.grid();
-  for (size_t c : changed) {
+  auto queue = [&](size_t i) {
+    if (flags_[i] & kQueued) return;
+    flags_[i] |= kQueued;
+    candidates_.push_back(i);
+  };
+  for (size_t c : occupancy_changed) {
     const auto l = g.local(c);
-    for_each_dependent(map, l.x(), l.y(), l.z(), [&](size_t i) {
-      if (flags_[i] & kQueued) return;
-      flags_[i] |= kQueued;
-      candidates_.push_back(i);
-    });
+    for_each_dependent(map, l.x(), l.y(), l.z(), queue);
+  }
+  static constexpr int kFaces[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (size_t c : changed) {
+    queue(c);
+    const auto l = g.local(c);
+    for (const auto& d : kFaces)
+      if (g.contains_local(l.x() + d[0], l.y() + d[1], l.z() + d[2]))
+        queue(g.index_of_local(l.x() + d[0], l.y() + d[1], l.z() + d[2]));
   }
 }
 

@@ -76,6 +76,7 @@ void OccupancyMap::mark_footprint(const Eigen::Vector3d& base_W, double radius_m
         if (dz == 0) hit_[idx] = 1;
         ++known_;
         pending_.push_back(idx);
+        if (dz == 0) pending_occupancy_.push_back(idx);
       }
     }
 }
@@ -103,11 +104,15 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
   // (OctoMap also reports occupancy updates that did not cross the threshold).
   changed_.swap(pending_);
   pending_.clear();
+  occupancy_changed_.swap(pending_occupancy_);
+  pending_occupancy_.clear();
   surface_changed_.clear();
+  constexpr auto kOccupied = static_cast<uint8_t>(CellState::kOccupied);
   auto set = [&](size_t idx, CellState now) {
     uint8_t& cell = cells_[idx];
     if (cell == static_cast<uint8_t>(now)) return;
     if (cell == static_cast<uint8_t>(CellState::kUnknown)) ++known_;
+    if (cell == kOccupied || now == CellState::kOccupied) occupancy_changed_.push_back(idx);
     cell = static_cast<uint8_t>(now);
     changed_.push_back(idx);
   };

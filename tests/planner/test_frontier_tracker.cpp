@@ -54,7 +54,8 @@ TEST(FrontierTracker, EqualsFullDetectorAfterEveryInsertAlongADrive) {
   std::set<size_t> ever;
   std::vector<double> ratio;  // checked / known, after the first scan
   for (size_t k = 0; k < poses.size(); ++k) {
-    tracker.update(map, step(map, w, poses[k]));
+    const std::vector<size_t>& changed = step(map, w, poses[k]);
+    tracker.update(map, changed, map.occupancy_changes());
     ASSERT_EQ(tracker.cells(), full(map)) << "pose " << k;
     ever.insert(tracker.cells().begin(), tracker.cells().end());
     if (k > 0) ratio.push_back(static_cast<double>(tracker.last_checked()) / map.num_known_cells());
@@ -72,6 +73,34 @@ TEST(FrontierTracker, EqualsFullDetectorAfterEveryInsertAlongADrive) {
   EXPECT_LT(ratio.back(), 0.25) << "last checked/known";
   std::sort(ratio.begin(), ratio.end());
   EXPECT_LT(ratio[ratio.size() / 2], 0.4) << "median checked/known";
+}
+
+// As the planner uses it: the changes of several inserts accumulated between
+// two updates, occupancy changes apart. Only cells that went into or out of
+// occupied re-check their whole block; the others their face neighbours.
+TEST(FrontierTracker, AccumulatedChangesWithOccupancyApartEqualTheFullDetector) {
+  const auto w = testing::room_with_door(true);
+  OccupancyMap map(map_config());
+  FrontierTracker tracker, blocks;
+  std::vector<size_t> changed, occupancy;
+  const auto poses = drive_path();
+  size_t faces_only = 0;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    const std::vector<size_t>& c = step(map, w, poses[k]);
+    changed.insert(changed.end(), c.begin(), c.end());
+    occupancy.insert(occupancy.end(), map.occupancy_changes().begin(), map.occupancy_changes().end());
+    for (size_t i : map.occupancy_changes())
+      ASSERT_NE(std::find(c.begin(), c.end(), i), c.end());  // a subset of the changes
+    if (k % 3 != 2 && k + 1 != poses.size()) continue;
+    tracker.update(map, changed, occupancy);
+    blocks.update(map, changed);
+    ASSERT_EQ(tracker.cells(), full(map)) << "pose " << k;
+    ASSERT_LE(tracker.last_checked(), blocks.last_checked());
+    faces_only += blocks.last_checked() - tracker.last_checked();
+    changed.clear();
+    occupancy.clear();
+  }
+  EXPECT_GT(faces_only, 0u);  // the finer rule did skip cells
 }
 
 TEST(FrontierTracker, CellsInMatchesWindowedDetection) {

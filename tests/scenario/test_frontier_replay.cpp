@@ -16,31 +16,12 @@
 #include "oto/sim/route_driver.hpp"
 #include "oto/sim/scenario.hpp"
 #include "planner_config.hpp"
+#include "route_poses.hpp"
 
 namespace oto {
 namespace {
 
 const std::filesystem::path kWorlds = std::filesystem::path(OTO_SOURCE_DIR) / "worlds";
-
-// Base poses every ~0.5 m along the route, heading along it, on the ground.
-std::vector<Pose2_5> route_poses(const sim::Scenario& scenario, const Path& route) {
-  std::vector<Pose2_5> poses;
-  const auto& w = route.waypoints_W;
-  for (size_t i = 1; i < w.size(); ++i) {
-    const Eigen::Vector3d d = w[i] - w[i - 1];
-    const int steps = std::max(1, static_cast<int>(std::ceil(d.head<2>().norm() / 0.5)));
-    for (int s = i == 1 ? 0 : 1; s <= steps; ++s) {
-      Pose2_5 p;
-      p.position_W = w[i - 1] + d * (static_cast<double>(s) / steps);
-      p.yaw_rad = std::atan2(d.y(), d.x());
-      const auto ground = scenario.terrain().ground_below(p.position_W.x(), p.position_W.y(),
-                                                          p.position_W.z() + 1.0, 3.0);
-      if (ground) p.position_W.z() = ground->z;
-      poses.push_back(p);
-    }
-  }
-  return poses;
-}
 
 template <class F>
 double time_ms(F&& f) {
@@ -62,7 +43,7 @@ TEST(FrontierReplay, TrackerEqualsFullDetectorOnEveryScanOfTheMiniRoute) {
   mc.z_shift_m = planner::OccupancyMap::z_shift_for_ground(scenario.start().position_W.z(), mc.resolution_m);
   planner::OccupancyMap map(mc);
   planner::FrontierTracker tracker;
-  const auto poses = route_poses(scenario, sim::load_route_csv(kWorlds / "mini.route.csv"));
+  const auto poses = testing::route_poses(scenario, sim::load_route_csv(kWorlds / "mini.route.csv"));
   ASSERT_GT(poses.size(), 200u);
 
   const double h = 0.5 * config.frontier_window_m;
@@ -75,7 +56,7 @@ TEST(FrontierReplay, TrackerEqualsFullDetectorOnEveryScanOfTheMiniRoute) {
     const Scan scan = scenario.lidar().scan(scenario.caster(), base + Eigen::Vector3d(0, 0, sensor_h),
                                             poses[k].yaw_rad, 0.2 * static_cast<double>(k), rng);
     const std::vector<size_t>& changed = map.insert(scan);
-    tracker_ms.push_back(time_ms([&] { tracker.update(map, changed); }));
+    tracker_ms.push_back(time_ms([&] { tracker.update(map, changed, map.occupancy_changes()); }));
     // TARE's cycle: every cell of the window around the robot.
     const Eigen::AlignedBox3d window(base - Eigen::Vector3d(h, h, h), base + Eigen::Vector3d(h, h, h));
     std::vector<size_t> in_window;

@@ -113,7 +113,8 @@ class ExplorationPlanner : public Planner {
   std::vector<size_t> frontiers_;  // sorted grid indices
   FrontierInspection inspection_;  // frontiers looked at from close by no longer keep subspaces open
   FrontierTracker tracker_;                // selective updating
-  std::vector<size_t> changed_since_plan_; // map changes the tracker has not seen
+  std::vector<size_t> changed_since_plan_;            // map changes the tracker has not seen
+  std::vector<size_t> occupancy_changed_since_plan_;  // ... of them, those into or out of occupied
   EnclosedRegionDetector enclosed_detector_;
   EnclosedRegionMemory enclosed_regions_;
   std::optional<Eigen::Vector3d> last_detection_W_;

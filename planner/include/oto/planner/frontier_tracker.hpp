@@ -28,9 +28,17 @@ namespace oto::planner {
 
 class FrontierTracker {
  public:
-  // Re-evaluates the dependents of the changed cells, each once. Throws
+  // Re-evaluates the dependents of the changed cells, each once. A cell's
+  // frontier test reads whether it is unknown, whether its six face
+  // neighbours are free, and whether any cell of its 3 x 3 x 3 block is
+  // occupied. So a cell that went between unknown and free can only change
+  // itself and its face neighbours; one that became or stopped being
+  // occupied (listed in occupancy_changed as well) its whole block. Throws
   // std::invalid_argument if map is not the map of the previous updates.
-  void update(const OccupancyMap& map, const std::vector<size_t>& changed);
+  void update(const OccupancyMap& map, const std::vector<size_t>& changed,
+              const std::vector<size_t>& occupancy_changed);
+  // The same with every change treated as an occupancy change (whole blocks).
+  void update(const OccupancyMap& map, const std::vector<size_t>& changed) { update(map, changed, changed); }
 
   // All frontier cells of the map: sorted grid indices.
   const std::vector<size_t>& cells() const { return cells_; }
@@ -45,7 +53,8 @@ class FrontierTracker {
   static constexpr uint8_t kFrontier = 1;  // in cells_
   static constexpr uint8_t kQueued = 2;    // already a candidate in this update
 
-  void collect_candidates(const OccupancyMap& map, const std::vector<size_t>& changed);
+  void collect_candidates(const OccupancyMap& map, const std::vector<size_t>& changed,
+                          const std::vector<size_t>& occupancy_changed);
   void merge_changes();
 
   const OccupancyMap* map_ = nullptr;

@@ -57,6 +57,9 @@ class OccupancyMap {
   // everything a query of the dense grid can see change.
   const std::vector<size_t>& last_changes() const { return changed_; }
   const std::vector<size_t>& surface_changes() const { return surface_changed_; }
+  // The part of last_changes() that became or stopped being occupied (the
+  // rest went between unknown and free).
+  const std::vector<size_t>& occupancy_changes() const { return occupancy_changed_; }
 
   // The robot knows it stands on ground: the cells under its footprint are
   // floor and the cells of its body free. Keeps the floor under and behind the
@@ -113,6 +116,7 @@ class OccupancyMap {
   std::vector<std::array<uint8_t, 3>> hit_offset_;  // first return within the cell, 1/255ths
   std::vector<size_t> changed_;
   std::vector<size_t> surface_changed_;
+  std::vector<size_t> occupancy_changed_, pending_occupancy_;
   std::vector<size_t> pending_;  // footprint changes not yet reported
   size_t known_ = 0;
 };

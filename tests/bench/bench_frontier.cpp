@@ -1,0 +1,109 @@
+// Frontier detection speed on real sensor data: the VLP-16 scans of a
+// world's scripted route, mapped as the planner maps them (footprint, then
+// scan), five scans per planning cycle. Each cycle times, on the same map:
+//   selective: FrontierTracker::update with occupancy changes apart, then
+//              cells_in(window)  (what OTO's planner runs)
+//   blocks:    the same tracker fed every change as an occupancy change
+//   full:      FullFrontierDetector over the window (TARE's detection)
+// and checks that the three give the same window set. Prints medians.
+//   build/bin/bench_frontier [WORLD.yaml] [MAX_SCANS]   (garage, 3000 by default)
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <stdexcept>
+
+#include "oto/planner/frontier.hpp"
+#include "oto/planner/frontier_tracker.hpp"
+#include "oto/sim/route_driver.hpp"
+#include "planner_config.hpp"
+#include "route_poses.hpp"
+
+namespace {
+
+template <class F>
+double time_ms(F&& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace oto;
+  const std::filesystem::path world =
+      argc > 1 ? std::filesystem::path(argv[1]) : std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "garage.yaml";
+  const size_t max_scans = argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 3000;
+  const sim::Scenario scenario(world, sim::RunConfig{});
+  const planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
+  planner::OccupancyMap::Config mc = config.map;
+  mc.z_shift_m = planner::OccupancyMap::z_shift_for_ground(scenario.start().position_W.z(), mc.resolution_m);
+  planner::OccupancyMap map(mc);
+  planner::FrontierTracker selective, blocks;
+  std::filesystem::path route = world;
+  route.replace_extension(".route.csv");
+  auto poses = testing::route_poses(scenario, sim::load_route_csv(route));
+  if (poses.size() > max_scans) poses.resize(max_scans);
+  const double h = 0.5 * config.frontier_window_m;
+  const double sensor_h = scenario.lidar().config().sensor_height_m;
+  std::mt19937_64 rng(1);
+  std::vector<size_t> changed, occupancy;
+  std::vector<double> sel_ms, blk_ms, full_ms;
+  std::vector<double> sel_checked, blk_checked;
+  for (size_t k = 0; k < poses.size(); ++k) {
+    const Eigen::Vector3d base = poses[k].position_W;
+    map.mark_footprint(base, config.traversability.footprint_radius_m, config.traversability.body_height_m);
+    const Scan scan = scenario.lidar().scan(scenario.caster(), base + Eigen::Vector3d(0, 0, sensor_h),
+                                            poses[k].yaw_rad, 0.2 * static_cast<double>(k), rng);
+    const std::vector<size_t>& c = map.insert(scan);
+    changed.insert(changed.end(), c.begin(), c.end());
+    occupancy.insert(occupancy.end(), map.occupancy_changes().begin(), map.occupancy_changes().end());
+    if (k % 5 != 4) continue;
+    const Eigen::AlignedBox3d window(base - Eigen::Vector3d(h, h, h), base + Eigen::Vector3d(h, h, h));
+    std::vector<size_t> a, b, f;
+    // Alternate which goes first: the second finds the map's cells in cache.
+    auto run_selective = [&] {
+      sel_ms.push_back(time_ms([&] {
+        selective.update(map, changed, occupancy);
+        a = selective.cells_in(window);
+      }));
+    };
+    auto run_blocks = [&] {
+      blk_ms.push_back(time_ms([&] {
+        blocks.update(map, changed);
+        b = blocks.cells_in(window);
+      }));
+    };
+    if (sel_ms.size() % 2 == 0) {
+      run_selective();
+      run_blocks();
+    } else {
+      run_blocks();
+      run_selective();
+    }
+    full_ms.push_back(time_ms([&] { f = planner::FullFrontierDetector().detect(map, window); }));  // always last
+    if (a != f || b != f) {
+      std::fprintf(stderr, "bench_frontier: window sets differ at scan %zu\n", k);
+      return 1;
+    }
+    sel_checked.push_back(static_cast<double>(selective.last_checked()));
+    blk_checked.push_back(static_cast<double>(blocks.last_checked()));
+    changed.clear();
+    occupancy.clear();
+  }
+  const double s = median(sel_ms), b = median(blk_ms), f = median(full_ms);
+  std::printf("%s: %zu scans, %zu cycles, %zu frontier cells at the end\n", world.filename().c_str(), poses.size(),
+              sel_ms.size(), selective.cells().size());
+  std::printf("median ms: selective %.3f  blocks %.3f  full window %.3f\n", s, b, f);
+  std::printf("full / selective %.1fx, full / blocks %.1fx; cells checked (median): %.0f vs %.0f\n", f / s, f / b,
+              median(sel_checked), median(blk_checked));
+  return 0;
+}
