@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <fstream>
+#include <sstream>
 #include <tuple>
 
 #include "bench_common.hpp"
@@ -80,6 +82,34 @@ void remove_staging(const fs::path& out, const TrialKey& key) {
   for (const auto& p : stale) fs::remove_all(p, ec);
 }
 
+// The coverage column of metrics.csv, scanned for the first rows at 0.90
+// and 0.95 (the simulator's ground-truth coverage, sampled as it logs).
+namespace {
+void read_coverage_times(const fs::path& file, TrialSummary& s) {
+  std::ifstream in(file);
+  std::string line;
+  if (!in || !std::getline(in, line)) return;
+  int time_col = -1, coverage_col = -1, col = 0;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ','); ++col) {
+    if (name == "time_s") time_col = col;
+    if (name == "coverage") coverage_col = col;
+  }
+  if (time_col < 0 || coverage_col < 0) throw InputError(file.string() + ": no time_s or coverage column");
+  while (std::getline(in, line) && !s.time_to_95_s) {
+    std::stringstream row(line);
+    double t = 0.0, coverage = 0.0;
+    col = 0;
+    for (std::string cell; std::getline(row, cell, ','); ++col) {
+      if (col == time_col) t = std::stod(cell);
+      if (col == coverage_col) coverage = std::stod(cell);
+    }
+    if (!s.time_to_90_s && coverage >= 0.90) s.time_to_90_s = t;
+    if (coverage >= 0.95) s.time_to_95_s = t;
+  }
+}
+}  // namespace
+
 TrialSummary read_summary(const fs::path& out, const TrialKey& key) {
   const fs::path file = trial_dir(out, key) / "summary.json";
   const Json j = read_json_file(file);
@@ -103,6 +133,7 @@ TrialSummary read_summary(const fs::path& out, const TrialKey& key) {
     s.planner_ms_median = v->number();
   if (const Json* v = j.find_path("frontier_update_ms.median"); v && v->is_number())
     s.frontier_update_ms_median = v->number();
+  read_coverage_times(trial_dir(out, key) / "metrics.csv", s);
   return s;
 }
 

@@ -52,6 +52,9 @@ struct TrialSummary {
   int64_t collisions = 0;
   std::optional<double> planner_ms_median;          // planner methods only
   std::optional<double> frontier_update_ms_median;  // planner methods only
+  // First time the simulator's coverage reached 0.90 / 0.95 (metrics.csv);
+  // empty if it never did or the trial has no metrics.csv.
+  std::optional<double> time_to_90_s, time_to_95_s;
 };
 
 // Reads DIR/<trial>/summary.json; throws InputError naming the file.

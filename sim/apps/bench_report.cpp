@@ -94,6 +94,13 @@ struct Group {
     for (const auto& t : trials) n += t.collisions;
     return n;
   }
+  // Median over the trials that reached it, and how many did.
+  std::pair<std::optional<double>, size_t> reached(std::optional<double> TrialSummary::*field) const {
+    std::vector<double> v;
+    for (const auto& t : trials)
+      if (t.*field) v.push_back(*(t.*field));
+    return {median(v), v.size()};
+  }
   std::optional<double> timing(std::optional<double> TrialSummary::*field) const {
     std::vector<double> v;
     for (const auto& t : trials)
@@ -284,7 +291,17 @@ ReportCounts write_report(const fs::path& out, const fs::path& paper_csv) {
       "distance_avg_m,distance_max_m,distance_min_m,coverage_mean,coverage_min,collisions,"
       "complete,stuck,time_cap,other_status,cap_s\n";
   std::string timing = "world,method,trials,planner_ms_median,frontier_update_ms_median\n";
-  std::string md_rows;
+  std::string md_rows, reach_rows;
+  std::string reach_csv = "world,method,trials,reached_90,time_to_90_median_s,reached_95,time_to_95_median_s\n";
+  for (const auto& g : groups) {
+    const auto [t90, n90] = g.reached(&TrialSummary::time_to_90_s);
+    const auto [t95, n95] = g.reached(&TrialSummary::time_to_95_s);
+    const std::string n = std::to_string(g.trials.size());
+    reach_rows += "| " + g.world + " | " + g.method + " | " + opt(t90, 1) + " | " + std::to_string(n90) + "/" + n +
+                  " | " + opt(t95, 1) + " | " + std::to_string(n95) + "/" + n + " |\n";
+    reach_csv += g.world + "," + g.method + "," + n + "," + std::to_string(n90) + "," + (t90 ? fixed(*t90, 3) : "") +
+                 "," + std::to_string(n95) + "," + (t95 ? fixed(*t95, 3) : "") + "\n";
+  }
   for (const auto& g : groups) {
     const Stats t = g.time(), d = g.distance();
     const auto st = g.statuses();
@@ -369,7 +386,13 @@ ReportCounts write_report(const fs::path& out, const fs::path& paper_csv) {
       "distance min | "
       "coverage mean | coverage min | collisions | status | planning ms | frontier update ms |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n" +
-      md_rows + "\n## Time caps\n\n" + caps_text;
+      md_rows +
+      "\n## Time to coverage\n\n"
+      "When the simulator's ground-truth coverage first reached 0.90 and 0.95 (s; median over the "
+      "trials that reached it, and how many did; also coverage_time.csv). Methods stop by their own "
+      "rules at different coverage, so this compares them at equal coverage.\n\n"
+      "| world | method | time to 0.90 | reached | time to 0.95 | reached |\n|---|---|---|---|---|---|\n" +
+      reach_rows + "\n## Time caps\n\n" + caps_text;
   if (!left_out.empty())
     md +=
         "\n## Left out: ran past the cap (a shard without the cap); `oto_bench --resume` runs them "
@@ -383,6 +406,7 @@ ReportCounts write_report(const fs::path& out, const fs::path& paper_csv) {
   write_text_atomic(out / "table.csv", csv);
   write_text_atomic(out / "timing.csv", timing);
   write_text_atomic(out / "trials.csv", trials_csv);
+  write_text_atomic(out / "coverage_time.csv", reach_csv);
   write_text_atomic(out / "table.md", md);
   return counts;
 }
