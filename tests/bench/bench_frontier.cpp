@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   const double sensor_h = scenario.lidar().config().sensor_height_m;
   std::mt19937_64 rng(1);
   std::vector<size_t> changed, occupancy;
-  std::vector<double> sel_ms, blk_ms, full_ms;
+  std::vector<double> sel_ms, blk_ms, full_ms, window_ms;
   std::vector<double> sel_checked, blk_checked;
   for (size_t k = 0; k < poses.size(); ++k) {
     const Eigen::Vector3d base = poses[k].position_W;
@@ -71,10 +71,10 @@ int main(int argc, char** argv) {
     std::vector<size_t> a, b, f;
     // Alternate which goes first: the second finds the map's cells in cache.
     auto run_selective = [&] {
-      sel_ms.push_back(time_ms([&] {
-        selective.update(map, changed, occupancy);
-        a = selective.cells_in(window);
-      }));
+      const double u = time_ms([&] { selective.update(map, changed, occupancy); });
+      const double w = time_ms([&] { a = selective.cells_in(window); });
+      sel_ms.push_back(u + w);
+      window_ms.push_back(w);
     };
     auto run_blocks = [&] {
       blk_ms.push_back(time_ms([&] {
@@ -102,7 +102,8 @@ int main(int argc, char** argv) {
   const double s = median(sel_ms), b = median(blk_ms), f = median(full_ms);
   std::printf("%s: %zu scans, %zu cycles, %zu frontier cells at the end\n", world.filename().c_str(), poses.size(),
               sel_ms.size(), selective.cells().size());
-  std::printf("median ms: selective %.3f  blocks %.3f  full window %.3f\n", s, b, f);
+  std::printf("median ms: selective %.3f (of which cells_in %.3f)  blocks %.3f  full window %.3f\n", s,
+              median(window_ms), b, f);
   std::printf("full / selective %.1fx, full / blocks %.1fx; cells checked (median): %.0f vs %.0f\n", f / s, f / b,
               median(sel_checked), median(blk_checked));
   return 0;
