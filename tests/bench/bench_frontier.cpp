@@ -19,26 +19,12 @@
 #include "oto/planner/frontier_tracker.hpp"
 #include "oto/sim/route_driver.hpp"
 #include "planner_config.hpp"
-#include "route_poses.hpp"
-
-namespace {
-
-template <class F>
-double time_ms(F&& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-}  // namespace
+#include "route_replay.hpp"
 
 int main(int argc, char** argv) {
   using namespace oto;
+  using testing::median;
+  using testing::time_ms;
   const std::filesystem::path world =
       argc > 1 ? std::filesystem::path(argv[1]) : std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "garage.yaml";
   const size_t max_scans = argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 3000;
@@ -53,17 +39,13 @@ int main(int argc, char** argv) {
   auto poses = testing::route_poses(scenario, sim::load_route_csv(route));
   if (poses.size() > max_scans) poses.resize(max_scans);
   const double h = 0.5 * config.frontier_window_m;
-  const double sensor_h = scenario.lidar().config().sensor_height_m;
   std::mt19937_64 rng(1);
   std::vector<size_t> changed, occupancy;
   std::vector<double> sel_ms, blk_ms, full_ms, window_ms;
   std::vector<double> sel_checked, blk_checked;
   for (size_t k = 0; k < poses.size(); ++k) {
     const Eigen::Vector3d base = poses[k].position_W;
-    map.mark_footprint(base, config.traversability.footprint_radius_m, config.traversability.body_height_m);
-    const Scan scan = scenario.lidar().scan(scenario.caster(), base + Eigen::Vector3d(0, 0, sensor_h),
-                                            poses[k].yaw_rad, 0.2 * static_cast<double>(k), rng);
-    const std::vector<size_t>& c = map.insert(scan);
+    const std::vector<size_t>& c = testing::map_scan(scenario, config, map, poses[k], k, rng);
     changed.insert(changed.end(), c.begin(), c.end());
     occupancy.insert(occupancy.end(), map.occupancy_changes().begin(), map.occupancy_changes().end());
     if (k % 5 != 4) continue;

@@ -16,24 +16,14 @@
 #include "oto/sim/route_driver.hpp"
 #include "oto/sim/scenario.hpp"
 #include "planner_config.hpp"
-#include "route_poses.hpp"
+#include "route_replay.hpp"
 
 namespace oto {
 namespace {
 
 const std::filesystem::path kWorlds = std::filesystem::path(OTO_SOURCE_DIR) / "worlds";
-
-template <class F>
-double time_ms(F&& f) {
-  const auto t0 = std::chrono::steady_clock::now();
-  f();
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
+using testing::median;
+using testing::time_ms;
 
 TEST(FrontierReplay, TrackerEqualsFullDetectorOnEveryScanOfTheMiniRoute) {
   const sim::Scenario scenario(kWorlds / "mini.yaml", sim::RunConfig{});
@@ -47,15 +37,11 @@ TEST(FrontierReplay, TrackerEqualsFullDetectorOnEveryScanOfTheMiniRoute) {
   ASSERT_GT(poses.size(), 200u);
 
   const double h = 0.5 * config.frontier_window_m;
-  const double sensor_h = scenario.lidar().config().sensor_height_m;
   std::mt19937_64 rng(1);
   std::vector<double> tracker_ms, full_ms, checked_ratio;
   for (size_t k = 0; k < poses.size(); ++k) {
     const Eigen::Vector3d base = poses[k].position_W;
-    map.mark_footprint(base, config.traversability.footprint_radius_m, config.traversability.body_height_m);
-    const Scan scan = scenario.lidar().scan(scenario.caster(), base + Eigen::Vector3d(0, 0, sensor_h),
-                                            poses[k].yaw_rad, 0.2 * static_cast<double>(k), rng);
-    const std::vector<size_t>& changed = map.insert(scan);
+    const std::vector<size_t>& changed = testing::map_scan(scenario, config, map, poses[k], k, rng);
     tracker_ms.push_back(time_ms([&] { tracker.update(map, changed, map.occupancy_changes()); }));
     // TARE's cycle: every cell of the window around the robot.
     const Eigen::AlignedBox3d window(base - Eigen::Vector3d(h, h, h), base + Eigen::Vector3d(h, h, h));
