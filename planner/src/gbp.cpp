@@ -25,7 +25,6 @@ constexpr double kResample_m = 0.5;         // path sampling for the direction d
 constexpr double kFrontierReached_m = 1.0;  // a frontier the robot stands on is explored
 constexpr double kOffPath_m = 2.0;          // farther from its path, the robot replans
 constexpr double kMinSpeed_mps = 1.0;       // a path is given length / this + 10 s to be driven
-constexpr size_t kReconnectExpansions = 400'000;  // as the hierarchical planner's global legs
 constexpr size_t kReconnectStride = 5;      // a grid route joins the graph every this many cells
 
 // Points every step_m along a polyline (in the plane), both ends included.
@@ -308,7 +307,11 @@ std::optional<Path> GbpPlanner::reconnect(int robot_vertex, PlanResult& result) 
   // No frontier vertex is connected to the robot any more (blocked edges
   // were dropped). Try the grid, best value by straight-line distance first;
   // a route found joins the graph, a frontier the grid cannot reach either
-  // is out of the robot's reach and dropped.
+  // is out of the robot's reach and dropped. The search may expand every
+  // cell (its heuristic is consistent, so none twice): it fails only when
+  // the robot's floor component is exhausted, never on a budget. The
+  // robot's cell is traversable (floor_near); a frontier whose own cell no
+  // longer is goes to the nearest floor within 1 m.
   const GroundGraph::Vertex robot = global_.vertex(robot_vertex);  // a copy: the graph grows below
   auto value = [&](int f) {
     return gain_at(global_.vertex(f).cell) *
@@ -319,7 +322,8 @@ std::optional<Path> GbpPlanner::reconnect(int robot_vertex, PlanResult& result) 
   std::stable_sort(ranked.begin(), ranked.end());
   for (size_t k = 0; k < ranked.size(); ++k) {
     const int f = ranked[k].second;
-    const auto route = search_.astar(robot.cell, global_.vertex(f).cell, kReconnectExpansions);
+    const auto goal = trav_.floor_near(global_.vertex(f).base_W + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0);
+    const auto route = goal ? search_.astar(robot.cell, *goal, map_.grid().size()) : std::nullopt;
     if (!route) {
       std::erase(frontiers_, f);
       continue;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <tuple>
@@ -82,9 +83,11 @@ void remove_staging(const fs::path& out, const TrialKey& key) {
   for (const auto& p : stale) fs::remove_all(p, ec);
 }
 
+namespace {
 // The coverage column of metrics.csv, scanned for the first rows at 0.90
 // and 0.95 (the simulator's ground-truth coverage, sampled as it logs).
-namespace {
+// metrics.csv's time is sim time; the result is on the exploration clock
+// (from the first move), as exploration_time_s.
 void read_coverage_times(const fs::path& file, TrialSummary& s) {
   std::ifstream in(file);
   std::string line;
@@ -96,14 +99,23 @@ void read_coverage_times(const fs::path& file, TrialSummary& s) {
     if (name == "coverage") coverage_col = col;
   }
   if (time_col < 0 || coverage_col < 0) throw InputError(file.string() + ": no time_s or coverage column");
-  while (std::getline(in, line) && !s.time_to_95_s) {
+  const double first_move_s = std::max(0.0, s.sim_time_s - s.exploration_time_s);
+  for (size_t row_number = 2; std::getline(in, line) && !s.time_to_95_s; ++row_number) {
     std::stringstream row(line);
     double t = 0.0, coverage = 0.0;
+    int read = 0;
     col = 0;
     for (std::string cell; std::getline(row, cell, ','); ++col) {
-      if (col == time_col) t = std::stod(cell);
-      if (col == coverage_col) coverage = std::stod(cell);
+      if (col != time_col && col != coverage_col) continue;
+      char* end = nullptr;
+      const double v = std::strtod(cell.c_str(), &end);
+      if (end == cell.c_str() || *end != '\0')
+        throw InputError(file.string() + ":" + std::to_string(row_number) + ": not a number: '" + cell + "'");
+      (col == time_col ? t : coverage) = v;
+      ++read;
     }
+    if (read != 2) throw InputError(file.string() + ":" + std::to_string(row_number) + ": missing columns");
+    t = std::max(0.0, t - first_move_s);
     if (!s.time_to_90_s && coverage >= 0.90) s.time_to_90_s = t;
     if (coverage >= 0.95) s.time_to_95_s = t;
   }

@@ -98,16 +98,24 @@ grep -q "| maze (Scene1) | oto (Proposed) | 245.0 (240.0–250.0) | 242.8 (239.7
 # OTO/TARE: time 245/295 = 0.831 (paper 242.8/295.3 = 0.822), distance 455/545 = 0.835 (paper 0.826).
 grep -q "| maze | 0.831 | 0.822 | 0.835 | 0.826 |" "$T/r/table.md" || fail "ratio row: $(grep -A4 'OTO/TARE' "$T/r/table.md")"
 grep -q "^maze,oto,2,40.000,1.500$" "$T/r/timing.csv" || fail "timing.csv: $(cat "$T/r/timing.csv")"
-# Time to coverage, from metrics.csv: gbp seed 1 reaches 0.90 at 200 s and never 0.95,
-# seed 2 reaches them at 100 and 300 s (medians 150 and 300); oto trials have no metrics.csv.
+# Time to coverage, from metrics.csv (sim time), on the exploration clock: gbp seed 1
+# reaches 0.90 at 200 s sim time, 199 s after its first move (sim 500 s, exploration
+# 499 s), and never 0.95; seed 2 reaches them at 100 and 300 s (medians 149.5 and 300);
+# oto trials have no metrics.csv.
 printf 'time_s,distance_m,explored_volume_m3,coverage,planner_ms\n0.0,0,1,0.10,0\n200.0,9,9,0.90,1\n499.0,9,9,0.94,1\n' \
   > "$T/r/maze/gbp/seed-1/metrics.csv"
 printf 'time_s,distance_m,explored_volume_m3,coverage,planner_ms\n0.0,0,1,0.10,0\n100.0,9,9,0.91,1\n300.0,9,9,0.95,1\n' \
   > "$T/r/maze/gbp/seed-2/metrics.csv"
 "$BENCH" report --out "$T/r" --no-plots > /dev/null 2>&1
-grep -q "^maze,gbp,2,2,150.000,1,300.000$" "$T/r/coverage_time.csv" && grep -q "^maze,oto,2,0,,0,$" "$T/r/coverage_time.csv" \
-  && grep -q "| maze | gbp | 150.0 | 2/2 | 300.0 | 1/2 |" "$T/r/table.md" \
+grep -q "^maze,gbp,2,2,149.500,1,300.000$" "$T/r/coverage_time.csv" && grep -q "^maze,oto,2,0,,0,$" "$T/r/coverage_time.csv" \
+  && grep -q "| maze | gbp | 149.5 | 2/2 | 300.0 | 1/2 |" "$T/r/table.md" \
   && echo "ok   time to coverage from metrics.csv" || fail "coverage_time.csv: $(cat "$T/r/coverage_time.csv")"
+# A malformed metrics.csv: one line naming the file and row, exit 2.
+cp -r "$T/r" "$T/m"
+printf 'time_s,distance_m,explored_volume_m3,coverage,planner_ms\n0.0,0,1,0.1x,0\n' > "$T/m/maze/gbp/seed-2/metrics.csv"
+"$BENCH" report --out "$T/m" --no-plots > /dev/null 2> "$T/err"; rc=$?
+[[ $rc -eq 2 && $(wc -l < "$T/err") -eq 1 ]] && grep -q "seed-2/metrics.csv:2: not a number" "$T/err" \
+  && echo "ok   malformed metrics.csv: $(cat "$T/err")" || fail "malformed metrics.csv: exit $rc $(cat "$T/err")"
 cp "$T/r/table.csv" "$T/table.first"
 "$BENCH" report --out "$T/r" --no-plots > /dev/null 2>&1
 cmp "$T/table.first" "$T/r/table.csv" && echo "ok   report: Table II rows, '>' at the cap, paper beside ours, ratios, same bytes" \

@@ -45,7 +45,9 @@ class Subspaces {
   // of where the robot gave up is not set again: it would send the robot to
   // where it already stands (the frontiers there are beyond what the ground
   // lets it see), and the cell would flip between covered and exploring
-  // with the robot standing still.
+  // with the robot standing still. Records never expire: new frontiers
+  // whose floor lies in such a ball do not reopen the cell with a goal
+  // there (they can with a goal elsewhere in it).
   void accept_as_covered(size_t cell, const Eigen::Vector3d& robot_W);
   // True if the robot gave up on `cell` within reached_radius_m of p_W.
   bool given_up_near(size_t cell, const Eigen::Vector3d& p_W) const;
