@@ -91,8 +91,13 @@ Args parse(int argc, char** argv) {
   if (a.method != "route" && a.method != "oracle" && !is_planner(a.method))
     throw apps::UsageError("--method: unknown method '" + a.method +
                            "' (available: route, tare, oto, nbvp, gbp, oracle)");
-  if (a.measure_full_frontier && !is_tare_family(a.method))
-    throw apps::UsageError("--measure-full-frontier: needs a planner method (tare, oto)");
+  // A bench passes the same extra arguments to every method it runs: for
+  // methods without TARE's frontier detector there is nothing to time.
+  if (a.measure_full_frontier && !is_tare_family(a.method)) {
+    std::fprintf(stderr, "oto_explore: --measure-full-frontier has no effect with --method %s (only tare, oto)\n",
+                 a.method.c_str());
+    a.measure_full_frontier = false;
+  }
   return a;
 }
 

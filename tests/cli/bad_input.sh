@@ -76,5 +76,13 @@ expect_fail unknown_method "unknown method" --world "$T/ok.yaml" --method telepo
 printf 'x,y,z\n1,2\n' > "$T/bad_route.csv"
 expect_fail bad_route "bad_route.csv" --world "$T/ok.yaml" --route "$T/bad_route.csv"
 
+# Not bad input: a bench passes --measure-full-frontier to every method; for
+# one without TARE's frontier detector it is a no-op with a one-line note.
+"$BIN" --world "$T/ok.yaml" --method nbvp --measure-full-frontier --out "$T/nbvp" --no-render > /dev/null 2> "$T/stderr"
+rc=$?
+if [[ $rc -ne 0 || ! -f "$T/nbvp/summary.json" ]] || ! grep -q "no effect with --method nbvp" "$T/stderr"; then
+  echo "FAIL full_frontier_on_nbvp: exit $rc"; cat "$T/stderr"; fails=$((fails+1))
+fi
+
 [[ $fails -eq 0 ]] && echo "all bad-input cases rejected" || echo "$fails failures"
 exit $((fails > 0))
