@@ -8,6 +8,35 @@
 
 namespace oto::planner {
 
+// The key sets of one insertion, kept across calls so a scan allocates
+// nothing. stamp holds (generation << 3) | flags per dense grid cell; a
+// stale generation means no flag is set. Keys outside the dense grid (rays
+// leaving the exploration bounds) go to sorted, de-duplicated vectors.
+struct OccupancyMap::InsertScratch {
+  static constexpr uint32_t kEndpoint = 1, kFree = 2, kOccupied = 4;
+  octomap::KeyRay ray;
+  std::vector<uint32_t> stamp;
+  uint32_t generation = 0;
+  std::vector<octomap::point3d> endpoints;
+  std::vector<octomap::OcTreeKey> free, occupied;
+  std::vector<octomap::OcTreeKey> outside_endpoints, outside_free, outside_occupied;
+};
+
+namespace {
+
+bool key_less(const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
+  if (a[0] != b[0]) return a[0] < b[0];
+  if (a[1] != b[1]) return a[1] < b[1];
+  return a[2] < b[2];
+}
+
+void sort_unique(std::vector<octomap::OcTreeKey>& keys) {
+  std::sort(keys.begin(), keys.end(), key_less);
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+}
+
+}  // namespace
+
 void OccupancyMap::Config::validate() const {
   if (!(resolution_m >= 0.05 && resolution_m <= 5.0))
     throw std::invalid_argument("resolution_m: must be in [0.05, 5]");
@@ -51,6 +80,8 @@ OccupancyMap::OccupancyMap(const Config& config)
   cells_.assign(grid_.size(), static_cast<uint8_t>(CellState::kUnknown));
   hit_.assign(grid_.size(), 0);
   hit_offset_.assign(grid_.size(), {128, 128, 128});
+  scratch_ = std::make_unique<InsertScratch>();
+  scratch_->stamp.assign(grid_.size(), 0);
 }
 
 Eigen::Vector3d OccupancyMap::surface_W(size_t index) const {
@@ -98,7 +129,7 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
     cloud.push_back(p.x(), p.y(), p.z());
   }
   const octomap::point3d origin(o.x(), o.y(), o.z());
-  tree_->insertPointCloud(cloud, origin, config_.max_range_m, /*lazy_eval=*/false, /*discretize=*/true);
+  update_tree(cloud, origin);
 
   // Mirror the changes into the dense grid; report only real state changes
   // (OctoMap also reports occupancy updates that did not cross the threshold).
@@ -137,6 +168,97 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
   }
   tree_->resetChangeDetection();
   return changed_;
+}
+
+// Equivalent to tree_->insertPointCloud(cloud, origin, max_range_m,
+// lazy_eval=false, discretize=true) of OctoMap 1.9 (no bounding box set):
+// the endpoints are de-duplicated by key and replaced by their voxel centres;
+// a centre within max range adds its ray's keys to the free set and its own
+// key to the occupied set, one beyond adds the keys of the ray truncated at
+// max range to the free set only; occupied wins over free; every free key is
+// then updated as a miss and every occupied key as a hit, once each. The
+// sets are kept as flags over the dense grid instead of hash sets. Each key
+// is updated once and the two sets are disjoint, so the resulting tree and
+// set of changed keys do not depend on the order of the updates.
+void OccupancyMap::update_tree(const octomap::Pointcloud& cloud, const octomap::point3d& origin) {
+  InsertScratch& s = *scratch_;
+  if (++s.generation >= (1u << 29)) {
+    std::fill(s.stamp.begin(), s.stamp.end(), 0);
+    s.generation = 1;
+  }
+  const uint32_t tag = s.generation << 3;
+  const octomap::key_type key_zero = tree_->coordToKey(0.0);
+  const Eigen::Matrix<int64_t, 3, 1> first = grid_.first();
+  const Eigen::Matrix<int64_t, 3, 1> dims = grid_.dims();
+  // Dense index of a key, or -1 outside the grid.
+  auto dense = [&](const octomap::OcTreeKey& k) -> int64_t {
+    const int64_t x = int64_t{k[0]} - key_zero - first.x();
+    const int64_t y = int64_t{k[1]} - key_zero - first.y();
+    const int64_t z = int64_t{k[2]} - key_zero - first.z();
+    if (x < 0 || y < 0 || z < 0 || x >= dims.x() || y >= dims.y() || z >= dims.z()) return -1;
+    return (z * dims.y() + y) * dims.x() + x;
+  };
+  // Sets the flag; true if it was not set yet in this generation.
+  auto mark = [&](int64_t i, uint32_t flag) {
+    uint32_t& v = s.stamp[static_cast<size_t>(i)];
+    if ((v & ~7u) != tag) v = tag;
+    if (v & flag) return false;
+    v |= flag;
+    return true;
+  };
+  auto add = [&](const octomap::OcTreeKey& k, uint32_t flag, std::vector<octomap::OcTreeKey>& inside,
+                 std::vector<octomap::OcTreeKey>& outside) {
+    const int64_t i = dense(k);
+    if (i < 0)
+      outside.push_back(k);
+    else if (mark(i, flag))
+      inside.push_back(k);
+  };
+
+  // Discretize: one endpoint per key, at the key's voxel centre.
+  s.endpoints.clear();
+  s.outside_endpoints.clear();
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const octomap::OcTreeKey k = tree_->coordToKey(cloud[i]);
+    const int64_t d = dense(k);
+    if (d < 0)
+      s.outside_endpoints.push_back(k);
+    else if (mark(d, InsertScratch::kEndpoint))
+      s.endpoints.push_back(tree_->keyToCoord(k));
+  }
+  sort_unique(s.outside_endpoints);
+  for (const auto& k : s.outside_endpoints) s.endpoints.push_back(tree_->keyToCoord(k));
+
+  // Ray casting into the free and occupied sets.
+  const double maxrange = config_.max_range_m;
+  s.free.clear();
+  s.occupied.clear();
+  s.outside_free.clear();
+  s.outside_occupied.clear();
+  for (const octomap::point3d& p : s.endpoints) {
+    if (maxrange < 0.0 || (p - origin).norm() <= maxrange) {
+      if (tree_->computeRayKeys(origin, p, s.ray))
+        for (const auto& k : s.ray) add(k, InsertScratch::kFree, s.free, s.outside_free);
+      octomap::OcTreeKey key;
+      if (tree_->coordToKeyChecked(p, key)) add(key, InsertScratch::kOccupied, s.occupied, s.outside_occupied);
+    } else {
+      const octomap::point3d direction = (p - origin).normalized();
+      const octomap::point3d end = origin + direction * static_cast<float>(maxrange);
+      if (tree_->computeRayKeys(origin, end, s.ray))
+        for (const auto& k : s.ray) add(k, InsertScratch::kFree, s.free, s.outside_free);
+    }
+  }
+  sort_unique(s.outside_free);
+  sort_unique(s.outside_occupied);
+
+  // Occupied wins over free; free updates first, as OctoMap does.
+  for (const auto& k : s.free)
+    if (!(s.stamp[static_cast<size_t>(dense(k))] & InsertScratch::kOccupied)) tree_->updateNode(k, false, false);
+  for (const auto& k : s.outside_free)
+    if (!std::binary_search(s.outside_occupied.begin(), s.outside_occupied.end(), k, key_less))
+      tree_->updateNode(k, false, false);
+  for (const auto& k : s.occupied) tree_->updateNode(k, true, false);
+  for (const auto& k : s.outside_occupied) tree_->updateNode(k, true, false);
 }
 
 CellState OccupancyMap::state(const Eigen::Vector3d& p_W) const {

@@ -20,8 +20,13 @@
 #include "oto/types/scan.hpp"
 #include "oto/types/voxel_grid.hpp"
 
+namespace octomath {
+class Vector3;
+}
 namespace octomap {
 class OcTree;
+class Pointcloud;
+typedef octomath::Vector3 point3d;
 }
 
 namespace oto::planner {
@@ -119,6 +124,12 @@ class OccupancyMap {
   std::vector<size_t> occupancy_changed_, pending_occupancy_;
   std::vector<size_t> pending_;  // footprint changes not yet reported
   size_t known_ = 0;
+  // Reused buffers of update_tree (the key sets of one scan).
+  struct InsertScratch;
+  std::unique_ptr<InsertScratch> scratch_;
+  // Fuses one discretized point cloud into tree_ with the same free and
+  // occupied key sets as OcTree::insertPointCloud(..., discretize=true).
+  void update_tree(const octomap::Pointcloud& cloud, const octomap::point3d& origin);
 };
 
 }  // namespace oto::planner
