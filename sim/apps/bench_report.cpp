@@ -94,19 +94,14 @@ struct Group {
     for (const auto& t : trials) n += t.collisions;
     return n;
   }
-  // Median over the trials that reached it, and how many did.
+  // Median of an optional field over the trials that have it, and how many do.
   std::pair<std::optional<double>, size_t> reached(std::optional<double> TrialSummary::*field) const {
     std::vector<double> v;
     for (const auto& t : trials)
       if (t.*field) v.push_back(*(t.*field));
     return {median(v), v.size()};
   }
-  std::optional<double> timing(std::optional<double> TrialSummary::*field) const {
-    std::vector<double> v;
-    for (const auto& t : trials)
-      if (t.*field) v.push_back(*(t.*field));
-    return median(v);
-  }
+  std::optional<double> timing(std::optional<double> TrialSummary::*field) const { return reached(field).first; }
 };
 
 std::string opt(const std::optional<double>& v, int decimals) {
