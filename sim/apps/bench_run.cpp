@@ -85,7 +85,9 @@ class Bench {
                              std::to_string(finished) + "; pass --resume to continue it)");
     write_manifest(opt_.out, spec_);
 
-    // Oto trials first (in trial order), then the others as their world's cap is known.
+    // Oto trials first (in trial order), then the others as their world's cap is known,
+    // method by method in --methods order: the first method named after oto (tare, for
+    // the paper's comparison) is done on every world before the next one starts.
     for (const auto& k : selection_)
       if (k.method == kCapMethod) {
         if (is_finished(opt_.out, k))
@@ -93,8 +95,13 @@ class Bench {
         else
           queue_.push_back(k);
       }
+    const size_t others_begin = queue_.size();
     for (const auto& k : selection_)
       if (k.method != kCapMethod) queue_.push_back(k);
+    std::stable_sort(queue_.begin() + static_cast<std::ptrdiff_t>(others_begin), queue_.end(),
+                     [&](const TrialKey& a, const TrialKey& b) {
+                       return method_rank(a.method) < method_rank(b.method);
+                     });
 
     progress_.emplace(selection_.size(), done_before_, opt_.jobs, ::isatty(STDOUT_FILENO) == 1);
     std::string head = "oto_bench: " + std::to_string(selection_.size()) + " trials";
@@ -171,6 +178,12 @@ class Bench {
                         ", so the cap is unknown: other methods not run");
     }
     release(world);
+  }
+
+  size_t method_rank(const std::string& label) const {
+    for (size_t i = 0; i < spec_.methods.size(); ++i)
+      if (variant_label(spec_.methods[i]) == label) return i;
+    return spec_.methods.size();
   }
 
   bool has_others(const std::string& world) const {
