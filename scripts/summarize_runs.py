@@ -2,19 +2,23 @@
 """Tables from a run series (scripts/run_series.sh): per world and variant,
 time and distance mean/min/max, coverage, collisions, status counts and
 planning medians; then each variant's distance and time relative to a
-reference variant (default tare).
-  scripts/summarize_runs.py OUT [--reference tare]"""
+reference variant (default tare). --seeds A-B keeps seeds A..B only (the
+seeds 1-5 of the OTO issue out of a 10-seed bench).
+  scripts/summarize_runs.py OUT [--reference tare] [--seeds A-B]"""
 import json
 import pathlib
 import statistics
 import sys
 
 
-def load(out):
+def load(out, seeds=None):
     runs = {}
     for f in sorted(pathlib.Path(out).glob("*/*/seed-*/summary.json")):
         world, variant = f.parts[-4], f.parts[-3]
-        runs.setdefault(world, {}).setdefault(variant, []).append(json.loads(f.read_text()))
+        r = json.loads(f.read_text())
+        if seeds and not seeds[0] <= r["seed"] <= seeds[1]:
+            continue
+        runs.setdefault(world, {}).setdefault(variant, []).append(r)
     return runs
 
 
@@ -31,7 +35,16 @@ def main():
         i = args.index("--reference")
         ref = args[i + 1]
         del args[i:i + 2]
-    runs = load(args[0])
+    seeds = None
+    if "--seeds" in args:
+        i = args.index("--seeds")
+        try:
+            lo, hi = (int(x) for x in args[i + 1].split("-"))
+        except (IndexError, ValueError):
+            sys.exit("summarize_runs.py: --seeds wants A-B, e.g. 1-5")
+        seeds = (lo, hi)
+        del args[i:i + 2]
+    runs = load(args[0], seeds)
     print("| world | variant | n | time s mean (min–max) | distance m mean (min–max) | coverage min | collisions | status | planner ms median | frontier update ms median | full detector ms median |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for world, variants in runs.items():
