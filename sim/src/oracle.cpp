@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "oto/sim/errors.hpp"
+#include "oto/sim/regions.hpp"
 
 namespace oto::sim {
 
@@ -31,6 +32,8 @@ void KnownMapOracle::Config::validate() const {
   if (threads < 1 || threads > 256) throw ConfigValueError("threads", "must be in [1, 256]");
   if (!(driven_coverage_target >= 0.0 && driven_coverage_target <= 1.0))
     throw ConfigValueError("driven_coverage_target", "must be in [0, 1]");
+  if (!(driven_region_coverage_target >= 0.0 && driven_region_coverage_target <= 1.0))
+    throw ConfigValueError("driven_region_coverage_target", "must be in [0, 1]");
   if (!(replay_spacing_m >= 0.05 && replay_spacing_m <= 10.0))
     throw ConfigValueError("replay_spacing_m", "must be in [0.05, 10]");
 }
@@ -312,10 +315,12 @@ void take_viewpoints(const std::vector<ViewPose>& poses, const std::vector<int>&
   }
 }
 
-// Share of the observable voxels seen by noise-free scans every spacing_m
-// along the route, the sensor turned with the route's heading. Per-worker
-// masks OR-ed: the result does not depend on scheduling.
-double replay_coverage(const Scenario& scenario, const Path& route, double spacing_m, int threads) {
+// Noise-free scans every spacing_m along the route, the sensor turned with
+// the route's heading: the share of the observable voxels they see, world-wide
+// and in the world's worst region. Per-worker masks OR-ed: the result does not
+// depend on scheduling.
+void replay_coverage(const Scenario& scenario, double spacing_m, int threads, OracleResult& result) {
+  const Path& route = result.route;
   const GroundTruth& gt = *scenario.sim_world().ground_truth;
   const Lidar& lidar = scenario.lidar();
   const double min_range = lidar.config().min_range_m, height = lidar.config().sensor_height_m;
@@ -343,14 +348,18 @@ double replay_coverage(const Scenario& scenario, const Path& route, double spaci
       if (const auto idx = gt.grid.index(origin.cast<float>() + dirs[wk][r] * t[wk][r])) seen[wk][*idx] = 1;
     }
   });
+  for (int wk = 1; wk < threads; ++wk)
+    for (size_t v = 0; v < gt.grid.size(); ++v) seen[0][v] |= seen[wk][v];
   size_t hit = 0;
-  for (size_t v = 0; v < gt.grid.size(); ++v) {
-    if (!gt.observable[v]) continue;
-    bool any = false;
-    for (int wk = 0; wk < threads && !any; ++wk) any = seen[wk][v] != 0;
-    hit += any ? 1 : 0;
-  }
-  return gt.num_observable ? static_cast<double>(hit) / gt.num_observable : 0.0;
+  for (size_t v = 0; v < gt.grid.size(); ++v) hit += gt.observable[v] && seen[0][v] ? 1 : 0;
+  result.replay_coverage = gt.num_observable ? static_cast<double>(hit) / gt.num_observable : 0.0;
+  result.replay_worst_region_coverage = 1.0;
+  result.replay_worst_region.clear();
+  for (const RegionResult& r : region_results(scenario.spec().regions, gt, seen[0], {}))
+    if (r.observable > 0 && r.coverage < result.replay_worst_region_coverage) {
+      result.replay_worst_region_coverage = r.coverage;
+      result.replay_worst_region = r.name;
+    }
 }
 
 // Orders the tour by the ATSP (open path from the start) and the viewpoints
@@ -395,12 +404,16 @@ OracleResult KnownMapOracle::plan(const Scenario& scenario) const {
     take_viewpoints(poses, greedy, k, r);
     order_tour(config_, g, r);
     build_route(config_, g, r);
-    r.replay_coverage = replay_coverage(scenario, r.route, config_.replay_spacing_m, config_.threads);
+    replay_coverage(scenario, config_.replay_spacing_m, config_.threads, r);
     ++routes;
     return r;
   };
+  const auto meets_targets = [&](const OracleResult& r) {
+    return r.replay_coverage >= config_.driven_coverage_target &&
+           r.replay_worst_region_coverage >= config_.driven_region_coverage_target;
+  };
   OracleResult result = route_of(greedy.size());
-  if (config_.driven_coverage_target > 0.0 && result.replay_coverage >= config_.driven_coverage_target) {
+  if (config_.driven_coverage_target > 0.0 && meets_targets(result)) {
     // Bisection for the shortest prefix whose route meets the target (more
     // viewpoints see more, though a different tour may see a little less:
     // the prefix found meets the target, it may not be the very shortest).
@@ -408,7 +421,7 @@ OracleResult KnownMapOracle::plan(const Scenario& scenario) const {
     while (lo < hi) {
       const size_t mid = lo + (hi - lo) / 2;
       OracleResult r = route_of(mid);
-      if (r.replay_coverage >= config_.driven_coverage_target) {
+      if (meets_targets(r)) {
         hi = mid;
         result = std::move(r);
       } else {

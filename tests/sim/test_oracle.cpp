@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <string>
 
 #include "oto/sim/errors.hpp"
 #include "oto/sim/oracle.hpp"
@@ -101,18 +102,27 @@ TEST(GreedySetCover, RejectsUnsortedDuplicateOrOutOfRangeElements) {
   EXPECT_THROW(greedy_set_cover({{0, 3}}, 3, 1), std::invalid_argument);
 }
 
-TEST(OracleConfig, RejectsOutOfRangeValuesNamingTheKey) {
-  KnownMapOracle::Config c;
-  c.coverage_target = 1.5;
+// The key validate() names for a config, "" if it accepts it.
+std::string rejected_key(const KnownMapOracle::Config& c) {
   try {
     c.validate();
-    FAIL() << "expected ConfigValueError";
   } catch (const ConfigValueError& e) {
-    EXPECT_EQ(e.key(), "coverage_target");
+    return e.key();
   }
+  return "";
+}
+
+TEST(OracleConfig, RejectsOutOfRangeValuesNamingTheKey) {
+  EXPECT_EQ(rejected_key({}), "");
+  KnownMapOracle::Config c;
+  c.coverage_target = 1.5;
+  EXPECT_EQ(rejected_key(c), "coverage_target");
+  c = {};
+  c.driven_region_coverage_target = -0.1;
+  EXPECT_EQ(rejected_key(c), "driven_region_coverage_target");
   c = {};
   c.wall_penalty_factor = 0.5;
-  EXPECT_THROW(c.validate(), ConfigValueError);
+  EXPECT_EQ(rejected_key(c), "wall_penalty_factor");
   c = {};
   c.atsp_max_kicks = -2;
   EXPECT_THROW(KnownMapOracle{c}, ConfigValueError);
@@ -242,6 +252,9 @@ TEST_F(MiniOracle, DrivenRouteNeedsOnlyAPrefixOfTheCover) {
   const OracleResult& w = *whole_cover_;
   EXPECT_EQ(r.greedy_viewpoints, w.viewpoints.size());
   EXPECT_GE(r.replay_coverage, KnownMapOracle::Config{}.driven_coverage_target);
+  // mini's three regions (two rooms, the corridor) each meet the region target too.
+  EXPECT_FALSE(r.replay_worst_region.empty());
+  EXPECT_GE(r.replay_worst_region_coverage, KnownMapOracle::Config{}.driven_region_coverage_target);
   EXPECT_GE(w.replay_coverage, r.replay_coverage - 0.02);
   EXPECT_LT(r.viewpoints.size(), w.viewpoints.size());
   EXPECT_LT(r.tour_length_m, w.tour_length_m);

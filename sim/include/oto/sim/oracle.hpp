@@ -11,6 +11,7 @@
 // its ATSP solver only.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "oto/planner/atsp.hpp"
@@ -45,6 +46,8 @@ struct OracleResult {
   // share of the observable voxels they see (the oracle's estimate, used to
   // choose how many viewpoints to keep; the run's coverage is the simulator's).
   double replay_coverage = 0.0;
+  double replay_worst_region_coverage = 1.0;  // the lowest region's share (1 with no regions)
+  std::string replay_worst_region;            // its name ("" with no regions)
   int calibration_routes = 0;  // routes planned and replayed to choose the prefix
   double graph_length_m = 0.0;        // the legs' shortest ground paths, before straightening
   double tour_length_m = 0.0;         // geometric length of `route`
@@ -71,6 +74,14 @@ class KnownMapOracle {
     // 5 Hz scan rate), sees driven_coverage_target of the observable voxels
     // (bisection on the prefix length; 0 = off, keep the whole cover).
     double driven_coverage_target = 0.95;
+    // ... and at least this share of every named region of the world (its
+    // rooms, decks, ramps: WorldSpec::regions) with observable voxels. The
+    // world-wide share alone lets the greedy order leave a region thin: on
+    // the garage the route saw its top deck to 0.455 where every planner
+    // covers every deck to >= 0.98. 0.80 is at the planners' own worst rooms
+    // (indoor, oto and tare seeds 1-5: 0.79-0.87), so the oracle is asked
+    // for no less than they deliver, and not for more (0 = off).
+    double driven_region_coverage_target = 0.80;
     double replay_spacing_m = 0.4;
     // Viewpoints only on nodes at least this far inside the reachable
     // ground (the start excepted). Boundary nodes stand 0.3-0.55 m from an
