@@ -225,15 +225,48 @@ std::string against_oracle(const std::vector<Group>& groups) {
   }
   if (rows.empty()) return "";
   return "The oracle (`--method oracle`) drives a route planned on the true mesh: viewpoints covering "
-         "95 % of the observable surface, ordered by the ATSP solver. Each method's average as a multiple "
+         "95 % of the observable surface and 80 % of each named region, ordered by the ATSP solver. Each method's average as a multiple "
          "of the oracle's (\">\": the method's trials hit the time cap).\n\n"
          "| world | method | distance / oracle | time / oracle |\n|---|---|---|---|\n" +
          rows;
 }
 
+// The oracle trials of another bench folder join the groups (and the trial
+// rows) for the worlds of this report that have none of their own; returns
+// the line table.md says about them ("" if none came).
+std::string add_oracle_from(const fs::path& from, const std::set<std::string, decltype(&world_less)>& worlds,
+                            std::vector<Group>& groups, std::vector<std::pair<TrialSummary, bool>>& rows,
+                            ReportCounts& counts) {
+  if (from.empty()) return "";
+  std::set<std::string> have;
+  for (const auto& g : groups)
+    if (g.method == kOracleMethod) have.insert(g.world);
+  size_t taken = 0;
+  for (const auto& k : find_finished(from)) {
+    if (k.method != kOracleMethod || have.count(k.world) || !worlds.count(k.world)) continue;
+    const TrialSummary s = read_summary(from, k);
+    rows.emplace_back(s, true);
+    ++counts.trials;
+    ++taken;
+    const auto it = std::find_if(groups.begin(), groups.end(),
+                                 [&](const Group& g) { return g.world == k.world && g.method == k.method; });
+    if (it != groups.end())
+      it->trials.push_back(s);
+    else
+      groups.push_back({k.world, k.method, {s}});
+  }
+  std::stable_sort(groups.begin(), groups.end(), [](const Group& a, const Group& b) {
+    if (a.world != b.world) return world_less(a.world, b.world);
+    return a.method < b.method;
+  });
+  if (taken == 0) return "";
+  return "The oracle's " + std::to_string(taken) + " trials come from the bench folder " + from.string() +
+         " (its route and drive do not depend on the seed, only the sensor noise does).\n\n";
+}
+
 }  // namespace
 
-ReportCounts write_report(const fs::path& out, const fs::path& paper_csv) {
+ReportCounts write_report(const fs::path& out, const fs::path& paper_csv, const fs::path& oracle_from) {
   const auto spec = read_manifest(out);
   const double factor = spec ? spec->cap_factor : 2.0;
   const auto keys = find_finished(out);
@@ -270,6 +303,7 @@ ReportCounts write_report(const fs::path& out, const fs::path& paper_csv) {
       groups.push_back({k.world, k.method, {}});
     groups.back().trials.push_back(s);
   }
+  const std::string oracle_note = add_oracle_from(oracle_from, worlds, groups, rows, counts);
   std::string missing;
   if (spec) {
     const auto expected = all_trials(*spec);
@@ -394,7 +428,7 @@ ReportCounts write_report(const fs::path& out, const fs::path& paper_csv) {
         "again\n\n" +
         left_out;
   if (!missing.empty()) md += "\n## Not finished\n\n" + missing;
-  if (!oracle_text.empty()) md += "\n## Against the oracle\n\n" + oracle_text;
+  if (!oracle_text.empty()) md += "\n## Against the oracle\n\n" + oracle_note + oracle_text;
   md += "\n## Against the paper\n\n" + comparison(groups, paper_csv);
   md += runlog_section(out);
 

@@ -26,8 +26,12 @@ struct ReportCounts {
 };
 
 // paper_csv: the paper's Table II (results/paper_table2.csv); if absent the
-// comparison block says so.
-ReportCounts write_report(const std::filesystem::path& out, const std::filesystem::path& paper_csv);
+// comparison block says so. oracle_from (optional): another bench folder
+// whose oracle trials join the tables for the worlds `out` has none of. The
+// oracle's route and drive do not depend on the seed (only the sensor noise
+// does), so one oracle trial per world, run once, serves every bench.
+ReportCounts write_report(const std::filesystem::path& out, const std::filesystem::path& paper_csv,
+                          const std::filesystem::path& oracle_from = {});
 
 // Runs scripts/plot_bench.py under /usr/bin/python3 into out/plots/; prints
 // a one-line note (and carries on) if python3 or matplotlib is missing or the

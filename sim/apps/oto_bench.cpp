@@ -50,7 +50,7 @@ const char* kUsage =
     "                 [--oto-explore PATH] [--seed-base S] [--no-render] [--cache-dir DIR]\n"
     "                 [--explore-arg ARG]... [--no-plots] [--repo DIR]\n"
     "       oto_bench merge --out DIR SHARD_DIR... [--no-plots] [--repo DIR]\n"
-    "       oto_bench report --out DIR [--no-plots] [--repo DIR]\n"
+    "       oto_bench report --out DIR [--oracle-from DIR] [--no-plots] [--repo DIR]\n"
     "       oto_bench baseline --out DIR > FILE.json\n"
     "       oto_bench check --out DIR --baseline FILE.json [--min-coverage C] [--tolerance T]\n"
     "worlds: names (worlds/NAME.yaml) or paths; methods: any oto_explore accepts, or\n"
@@ -67,7 +67,7 @@ struct Args {
   std::vector<fs::path> caps_from, shards;
   int jobs = 1;
   bool resume = false, plots = true;
-  fs::path out, oto_explore, baseline, repo = OTO_SOURCE_DIR;
+  fs::path out, oto_explore, baseline, oracle_from, repo = OTO_SOURCE_DIR;
   std::string command_line;  // for DIR/runs.md
   CheckLimits limits;
 };
@@ -166,6 +166,11 @@ Args parse(int argc, char** argv) {
     if (flag == "--no-plots") {
       only(run || a.command == "merge" || a.command == "report");
       a.plots = false;
+      continue;
+    }
+    if (flag == "--oracle-from") {
+      only(a.command == "report");
+      a.oracle_from = value();
       continue;
     }
     if (flag == "--baseline" || flag == "--min-coverage" || flag == "--tolerance") {
@@ -281,7 +286,7 @@ BenchSpec make_spec(const Args& a) {
 
 ReportCounts finish_report(const Args& a) {
   const fs::path paper = a.repo / "results" / "paper_table2.csv";
-  const ReportCounts c = write_report(a.out, paper);
+  const ReportCounts c = write_report(a.out, paper, a.oracle_from);
   std::printf("oto_bench: report of %zu trials in %s/table.md, table.csv, timing.csv", c.trials,
               a.out.c_str());
   if (c.past_cap)
@@ -354,6 +359,8 @@ int main_body(const Args& a) {
     throw UsageError("--out: no such bench folder '" + a.out.string() + "'");
   if (a.command == "report") {
     ensure_writable(a.out);
+    if (!a.oracle_from.empty() && !fs::is_directory(a.oracle_from, ec))
+      throw UsageError("--oracle-from: no such bench folder '" + a.oracle_from.string() + "'");
     finish_report(a);
     return 0;
   }

@@ -121,5 +121,17 @@ cp "$T/r/table.csv" "$T/table.first"
 cmp "$T/table.first" "$T/r/table.csv" && echo "ok   report: Table II rows, '>' at the cap, paper beside ours, ratios, same bytes" \
   || fail "table.csv changed between two reports"
 
+# The oracle's trials from another folder (--oracle-from): its row joins the table and
+# each method is a multiple of it (oto 455 m / 364 m = 1.250; time 245 / 200 s = 1.225).
+trial "$T/o" maze oracle 1 complete 200.000 364.000 0.990000 0
+trial "$T/o" indoor oracle 1 complete 900.000 1000.000 0.990000 0
+"$BENCH" report --out "$T/r" --oracle-from "$T/o" --no-plots > /dev/null 2>&1 || fail "report --oracle-from: exit $?"
+grep -q "^maze,oracle,1,200.000," "$T/r/table.csv" && ! grep -q "^indoor," "$T/r/table.csv" \
+  && grep -q "| maze | oto | 1.250 | 1.225 |" "$T/r/table.md" \
+  && echo "ok   --oracle-from: the oracle row and the multiples of it" || fail "--oracle-from: $(cat "$T/r/table.csv")"
+"$BENCH" report --out "$T/r" --oracle-from "$T/absent" --no-plots > /dev/null 2> "$T/err"; rc=$?
+[[ $rc -eq 2 && $(wc -l < "$T/err") -eq 1 ]] && echo "ok   --oracle-from a missing folder: $(cat "$T/err")" \
+  || fail "--oracle-from a missing folder: exit $rc $(cat "$T/err")"
+
 [[ $fails -eq 0 ]] && echo "baseline, check and report behave" || echo "$fails failures"
 exit $((fails > 0))
