@@ -8,8 +8,12 @@ bench, merge or report), into DIR/plots/, per world:
                             averages where it has them (as its Fig. 4(a-c))
   <world>_runtime.png       frontier-update and planning-cycle time over time
                             per method (as its Fig. 4(d); planner_cycles.csv)
-Uses the trials the report used (DIR/trials.csv, in_table = 1).
-  /usr/bin/python3 scripts/plot_bench.py --out DIR [--paper results/paper_table2.csv]
+  <world>_methods.png       each method's off-screen render (trajectory.png, the
+                            oblique view on multi-level worlds) side by side, of
+                            its lowest seed in the table (as the paper's Fig. 6)
+Uses the trials the report used (DIR/trials.csv, in_table = 1); --oracle-from
+names the folder of oracle trials the report took from another bench.
+  /usr/bin/python3 scripts/plot_bench.py --out DIR [--paper results/paper_table2.csv] [--oracle-from DIR]
 Exit code 3 if matplotlib is not installed (apt-get install python3-matplotlib)."""
 import argparse
 import csv
@@ -42,13 +46,15 @@ def column(rows, name):
     return np.array([float(r[name]) for r in rows]) if rows else np.zeros(0)
 
 
-def trials_by_world(out):
-    """{world: {method: [trial dir, ...]}} in the report's order."""
+def trials_by_world(out, oracle_from=None):
+    """{world: {method: [(trials.csv row, trial dir), ...]}} in the report's order."""
     worlds = {}
     for r in read_csv(out / "trials.csv"):
         if r["in_table"] != "1":
             continue
         d = out / r["world"] / r["method"] / f"seed-{r['seed']}"
+        if not d.exists() and oracle_from and r["method"] == "oracle":
+            d = oracle_from / r["world"] / r["method"] / f"seed-{r['seed']}"
         worlds.setdefault(r["world"], {}).setdefault(r["method"], []).append((r, d))
     return {w: dict(sorted(m.items())) for w, m in sorted(worlds.items(), key=lambda kv: world_key(kv[0]))}
 
@@ -168,10 +174,38 @@ def plot_runtime(world, methods, plots):
     plt.close(fig)
 
 
+def plot_renders(world, methods, plots):
+    panels = []
+    for m, trials in methods.items():
+        for r, d in sorted(trials, key=lambda t: int(t[0]["seed"])):
+            png = next((d / n for n in ("trajectory_oblique.png", "trajectory.png") if (d / n).exists()), None)
+            if png:
+                panels.append((m, r, plt.imread(png)))
+                break
+    if not panels:
+        return
+    order = {m: i for i, m in enumerate(("oto", "tare", "gbp", "nbvp", "oracle"))}
+    panels.sort(key=lambda p: (order.get(p[0], len(order)), p[0]))
+    h, w = panels[0][2].shape[:2]
+    cols = 2 if len(panels) == 4 else min(len(panels), 3)
+    rows = (len(panels) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(6.0 * cols, 6.0 * h / w * rows + 0.5 * rows), squeeze=False)
+    for ax in axes.flat:
+        ax.axis("off")
+    for ax, (m, r, img) in zip(axes.flat, panels):
+        ax.imshow(img)
+        ax.set_title(f"{m}, seed {r['seed']}: {float(r['exploration_time_s']):.0f} s, "
+                     f"{float(r['distance_m']):.0f} m, coverage {float(r['coverage']):.3f} ({r['status']})", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(plots / f"{world}_methods.png", dpi=110)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", required=True, type=pathlib.Path)
     ap.add_argument("--paper", type=pathlib.Path)
+    ap.add_argument("--oracle-from", type=pathlib.Path)
     args = ap.parse_args()
     if not (args.out / "trials.csv").exists():
         sys.exit(f"plot_bench.py: {args.out}/trials.csv not found (run oto_bench report first)")
@@ -180,10 +214,11 @@ def main():
         paper = {(r["world"], r["method"]): r for r in read_csv(args.paper)}
     plots = args.out / "plots"
     plots.mkdir(exist_ok=True)
-    for world, methods in trials_by_world(args.out).items():
+    for world, methods in trials_by_world(args.out, args.oracle_from).items():
         plot_progress(world, methods, plots)
         plot_time_distance(world, methods, paper, plots)
         plot_runtime(world, methods, plots)
+        plot_renders(world, methods, plots)
 
 
 if __name__ == "__main__":

@@ -440,7 +440,7 @@ ReportCounts write_report(const fs::path& out, const fs::path& paper_csv, const 
   return counts;
 }
 
-void make_plots(const fs::path& out, const fs::path& repo, const fs::path& paper_csv) {
+void make_plots(const fs::path& out, const fs::path& repo, const fs::path& paper_csv, const fs::path& oracle_from) {
   const std::string python = "/usr/bin/python3";
   const fs::path script = repo / "scripts" / "plot_bench.py";
   if (::access(python.c_str(), X_OK) != 0) {
@@ -450,8 +450,9 @@ void make_plots(const fs::path& out, const fs::path& repo, const fs::path& paper
   std::error_code ec;
   fs::create_directories(out / "plots", ec);
   const fs::path log = out / "plots" / "plot.log";
-  const int rc = run_logged(
-      {python, script.string(), "--out", out.string(), "--paper", paper_csv.string()}, log);
+  std::vector<std::string> argv = {python, script.string(), "--out", out.string(), "--paper", paper_csv.string()};
+  if (!oracle_from.empty()) argv.insert(argv.end(), {"--oracle-from", oracle_from.string()});
+  const int rc = run_logged(argv, log);
   if (rc == 0)
     std::printf("oto_bench: plots in %s\n", (out / "plots").string().c_str());
   else if (rc == 3)

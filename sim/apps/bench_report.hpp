@@ -37,6 +37,6 @@ ReportCounts write_report(const std::filesystem::path& out, const std::filesyste
 // a one-line note (and carries on) if python3 or matplotlib is missing or the
 // script fails.
 void make_plots(const std::filesystem::path& out, const std::filesystem::path& repo,
-                const std::filesystem::path& paper_csv);
+                const std::filesystem::path& paper_csv, const std::filesystem::path& oracle_from = {});
 
 }  // namespace oto::bench

@@ -293,7 +293,7 @@ ReportCounts finish_report(const Args& a) {
     std::printf("; %zu trials ran past the cap (left out: --resume runs them again)", c.past_cap);
   if (c.missing) std::printf("; %zu trials not finished", c.missing);
   std::printf("\n");
-  if (a.plots) make_plots(a.out, a.repo, paper);
+  if (a.plots) make_plots(a.out, a.repo, paper, a.oracle_from);
   return c;
 }
 
