@@ -265,16 +265,30 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
 
   t0 = Clock::now();
   const double reach = 1.5 * config_.viewpoints.horizon_size_m;
-  const DistanceField robot_field(trav_, *robot_floor, reach);
-  if (robot_field.num_reached() < kPocketCells) {
+  size_t start_cell = *robot_floor;  // where the robot's paths start
+  std::optional<DistanceField> field;
+  field.emplace(trav_, start_cell, reach);
+  if (field->num_reached() < kPocketCells) {
     if (auto out = escape_path(base)) {
-      committed_goal_.reset();
-      result.path = std::move(*out);
-      result.mode = "escape";
-      result.times.total_ms = ms_since(t_start);
-      return result;
+      const Eigen::Vector3d end_W = out->waypoints_W.back();
+      const auto end_cell = trav_.floor_under(end_W);
+      if (end_cell && (end_W - base).head<2>().norm() <= map_.resolution_m()) {
+        // The way out ends within a cell of the robot: floor_near picked an
+        // isolated cell beside the main ground the robot stands on (a tie
+        // between neighbouring columns), and escaping would be a no-op
+        // repeated every cycle (garage oto seed 10). Plan from the main ground.
+        start_cell = *end_cell;
+        field.emplace(trav_, start_cell, reach);
+      } else {
+        committed_goal_.reset();
+        result.path = std::move(*out);
+        result.mode = "escape";
+        result.times.total_ms = ms_since(t_start);
+        return result;
+      }
     }
   }
+  const DistanceField& robot_field = *field;
   LocalViewpoints local = build_viewpoints(trav_, coverage_, frontiers_, robot_field, base, config_.viewpoints);
   result.viewpoint_candidates = local.num_candidates;
   result.target_blocks = local.targets.size();
@@ -435,7 +449,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
       result.selected_viewpoints = tour->viewpoints.size();
       result.tour_gain = tour->covered_gain;
     }
-    std::vector<size_t> stops{*robot_floor};
+    std::vector<size_t> stops{start_cell};
     if (committed) stops.push_back(*committed);
     for (size_t k = 0; tour_found && k < tour->viewpoints.size() && stops.size() < 4; ++k) {
       const Viewpoint& v = local.viewpoints[tour->viewpoints[k]];
@@ -468,7 +482,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     bool routed = false;
     for (int attempt = 0; attempt < 3 && global_goal && !routed; ++attempt) {
       const size_t goal = *subspaces_.goal(*global_goal);
-      if (const auto path = path_through({*robot_floor, goal})) {
+      if (const auto path = path_through({start_cell, goal})) {
         result.path = *path;
         routed = true;
       } else {

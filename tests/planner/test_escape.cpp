@@ -3,6 +3,7 @@
 // fits, with 5 cm to spare each side). Its floor component is a pocket;
 // the plan must lead out to the open ground with the bare footprint
 // clearance instead of giving up the exploring space outside as unreachable.
+// And a way out that ends under the robot is no way out: plan from its end.
 
 #include <gtest/gtest.h>
 
@@ -46,6 +47,55 @@ TEST(ExplorationPlanner, EscapesAPocketTheMapClosedAroundIt) {
       EXPECT_LT(std::abs(p.y()), 0.2);  // down the middle columns
     }
   }
+}
+
+
+TEST(ExplorationPlanner, PlansFromTheMainGroundWhenTheWayOutEndsUnderTheRobot) {
+  // Garage oto seed 10: the robot stood on a floor cell R too close to an
+  // obstacle at body height, between an isolated traversable cell A (y - 1)
+  // and the main ground B (y + 1). floor_near broke the tie between A and B
+  // by scan order, the planner saw a pocket, and the way out (R to B, one
+  // step) ended 0.17 m from the robot: escaping moved nothing, every cycle.
+  // Here a rod hanging at body height 0.40 m east of R's centre (the floor
+  // under it stays floor) closes R; a post west of A and a wall south of it
+  // close A's other neighbours.
+  testing::AnalyticWorld w;
+  w.boxes.emplace_back(Eigen::Vector3d(0.53, 0.13, 0.5), Eigen::Vector3d(0.57, 0.17, 1.4));      // rod
+  w.boxes.emplace_back(Eigen::Vector3d(-0.57, -0.02, 0.0), Eigen::Vector3d(-0.53, 0.02, 1.4));   // post
+  w.boxes.emplace_back(Eigen::Vector3d(-1.5, -1.5, 0.0), Eigen::Vector3d(1.5, -0.65, 1.4));      // wall
+  ExplorationConfig config;
+  config.map = testing::ground_map_config(Eigen::AlignedBox3d(Eigen::Vector3d(-15, -15, -1), Eigen::Vector3d(15, 15, 4)));
+  const Pose2_5 robot{Eigen::Vector3d(0.15, 0.27, 0.0), 0.0};
+  std::vector<Scan> scans;
+  for (const Eigen::Vector3d& o : {Eigen::Vector3d(0.15, 3.2, 0.75), Eigen::Vector3d(3.2, 0.15, 0.75),
+                                   Eigen::Vector3d(-3.2, 0.45, 0.75), Eigen::Vector3d(3.2, 3.2, 0.75),
+                                   Eigen::Vector3d(-3.2, 3.2, 0.75)})
+    scans.push_back(testing::lidar_scan(w, o));
+
+  // The fixture reproduces the trap, checked on a copy of the planner's map.
+  OccupancyMap map(OccupancyMap::for_start(config.map, 0.0));
+  for (const Scan& s : scans)
+    map.insert_from_vehicle(s, config.viewpoints.sensor_height_m, config.traversability.footprint_radius_m,
+                            config.traversability.body_height_m);
+  const TraversabilityMap trav(map, config.traversability);
+  auto floor_at = [&](double x, double y) { return trav.floor_near(Eigen::Vector3d(x, y, 0.2), 1.0, 0.0); };
+  const auto cell_a = floor_at(0.15, -0.15), cell_b = floor_at(0.15, 0.45);
+  ASSERT_FALSE(floor_at(0.15, 0.15)) << "R must not be traversable";
+  ASSERT_TRUE(cell_a && cell_b);
+  ASSERT_FALSE(trav.on_ground_of_size(*cell_a, 2)) << "A must be isolated";
+  ASSERT_TRUE(trav.on_ground_of_size(*cell_b, 2000)) << "B must be main ground";
+  ASSERT_EQ(trav.floor_near(robot.position_W + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0), cell_a);
+
+  ExplorationPlanner planner(config, robot);
+  for (const Scan& s : scans) planner.add_scan(s);
+  const PlanResult r = planner.plan(robot, 0.0);
+  EXPECT_NE(r.mode, "escape");
+  ASSERT_GE(r.path.waypoints_W.size(), 2u);
+  EXPECT_LT((r.path.waypoints_W.front() - trav.base_W(*cell_b)).head<2>().norm(), 0.05);
+  double length_m = 0.0;
+  for (size_t k = 1; k < r.path.waypoints_W.size(); ++k)
+    length_m += (r.path.waypoints_W[k] - r.path.waypoints_W[k - 1]).norm();
+  EXPECT_GT(length_m, 1.0);  // it leads somewhere
 }
 
 }  // namespace
