@@ -45,6 +45,8 @@ struct Corridor {
   }
 };
 
+constexpr double kPartialRange_m = 2.5;  // of a look that sees part of a frontier's gain
+
 Pose2_5 at(double x, double yaw = 0.0) { return Pose2_5{Eigen::Vector3d(x, 2.0, 0.0), yaw}; }
 
 void expect_valid_local_graph(const GbpPlanner& planner, const GbpPlanner::Config& config,
@@ -266,6 +268,38 @@ TEST(Gbp, BlockedGraphIsReconnectedOnTheGrid) {
   }
   EXPECT_EQ(crossings, 1);
   ASSERT_FALSE(w.planner.frontiers().empty());
+}
+
+// A frontier vertex joins the global graph when it would see at least
+// frontier_unknown_fraction of the gain region; seen from closer by a
+// passing scan it may show less, yet what is left behind it is still
+// unexplored: it stays a frontier until it has nothing left to see (the
+// corridors of the indoor world, where GBP otherwise ended `done` at 30 %).
+TEST(Gbp, APartlySeenFrontierStaysUntilItsGainIsGone) {
+  const Corridor c(-48.0, 0.0);
+  GbpPlanner planner(c.config, at(0));
+  c.map_into(planner);
+  ASSERT_EQ(planner.plan(at(0), 0.0).mode, "local");
+  ASSERT_FALSE(planner.frontiers().empty());
+  // A short-range look from the east end sees part of what the frontiers see.
+  planner.add_scan(testing::lidar_scan(c.world, {3.5, 2.0, 0.75}, kPartialRange_m));
+  const double joining_m3 = c.config.frontier_unknown_fraction * planner.gain().region_volume_m3();
+  auto gain_of = [&](int f) {
+    return planner.gain().unknown_volume_m3(planner.gain().eye_W(planner.global_graph().vertex(f).base_W));
+  };
+  bool partly_seen = false;
+  for (int f : planner.frontiers()) {
+    const double g = gain_of(f);
+    partly_seen |= g > c.config.zero_gain_m3 && g < joining_m3;
+  }
+  ASSERT_TRUE(partly_seen) << "the fixture must leave a frontier between zero and the joining gain";
+  PlanResult r;
+  double t = 1.0;
+  for (double x = -3.0; x >= -30.0; x -= 3.0) r = planner.plan(at(x), t++);
+  EXPECT_EQ(r.status, PlanStatus::kExploring);
+  EXPECT_EQ(r.mode, "global");
+  EXPECT_FALSE(planner.frontiers().empty());
+  EXPECT_GT(r.path.waypoints_W.back().x(), -3.0);  // back east
 }
 
 // Walled off completely, the frontiers are out of reach: dropped, and the
