@@ -1,0 +1,3 @@
+# oto_bench: methods other than oto on maze stop at 2.000 x the longest oto exploration time (2402.000 s, seed 6)
+sim:
+  time_cap_s: 4804.000
