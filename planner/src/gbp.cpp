@@ -246,12 +246,13 @@ void GbpPlanner::add_frontiers() {
 
 void GbpPlanner::refresh_frontiers() {
   std::vector<int> kept;
-  for (int f : frontiers_)
-    // Hysteresis: a frontier joins at frontier_gain_m3_ but stays until it
-    // has nothing left to see. Dropping it below the joining threshold lost
-    // the corridors behind (a 3 m corridor shows < 5 % of the gain region)
-    // and ended indoor seeds 3-4 `done` at coverage 0.29-0.30.
+  // Hysteresis: a frontier joins at frontier_gain_m3_ but stays until it
+  // has nothing left to see. Dropping it once a passing scan had seen part
+  // of it lost the space behind and ended indoor seeds 3-4 `done` at
+  // coverage 0.29-0.30.
+  for (int f : frontiers_) {
     if (gain_at(global_.vertex(f).cell) > config_.zero_gain_m3) kept.push_back(f);
+  }
   frontiers_.swap(kept);
 }
 
