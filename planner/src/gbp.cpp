@@ -329,7 +329,11 @@ std::optional<Path> GbpPlanner::reconnect(int robot_vertex, PlanResult& result) 
     const int f = ranked[k].second;
     const auto goal = trav_.floor_near(global_.vertex(f).base_W + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0);
     const auto route = goal ? search_.astar(robot.cell, *goal, map_.grid().size()) : std::nullopt;
-    if (!route) {
+    // Unreachable, or the nearest floor to it is where the robot stands: a
+    // frontier the robot cannot get closer to is done (as one it stands on).
+    // Routing to it anyway was a path that ends under the robot, every cycle
+    // (indoor seed 8, stuck).
+    if (!route || (trav_.base_W(route->cells.back()) - robot.base_W).head<2>().norm() < kFrontierReached_m) {
       std::erase(frontiers_, f);
       continue;
     }

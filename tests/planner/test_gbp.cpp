@@ -311,6 +311,54 @@ TEST(Gbp, UnreachableFrontiersAreDropped) {
   EXPECT_TRUE(w.planner.frontiers().empty());
 }
 
+// A slab at body height (a beam across the corridor at 0.8-1.0 m, 1.1 m deep) comes
+// into view over the westmost frontier vertex: the nearest floor to that
+// frontier is then 1.2 m west of it (the hard clearance keeps the robot
+// 0.45 m from the slab), as near as the robot can get, and everything east
+// of the slab is out of reach. Once the robot stands there the frontier is
+// done, like one it stands on. Routing to it anyway was a path that ended
+// under the robot, every cycle, until the stuck rule (indoor seed 8).
+TEST(Gbp, AFrontierTheRobotCannotGetCloserToIsDone) {
+  const Corridor c(-48.0, 0.0);
+  GbpPlanner planner(c.config, at(0));
+  c.map_into(planner);
+  ASSERT_EQ(planner.plan(at(0), 0.0).mode, "local");
+  double t = 1.0;
+  for (double x = -3.0; x >= -30.0; x -= 3.0) planner.plan(at(x), t++);
+  ASSERT_FALSE(planner.frontiers().empty());
+  Eigen::Vector3d west = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  for (int f : planner.frontiers())
+    if (planner.global_graph().vertex(f).base_W.x() < west.x()) west = planner.global_graph().vertex(f).base_W;
+  testing::AnalyticWorld slabbed = c.world;
+  slabbed.boxes.emplace_back(Eigen::Vector3d(west.x() - 0.55, -0.3, 0.8), Eigen::Vector3d(west.x() + 0.55, 4.3, 1.0));
+  // Short looks from beside the slab's west side: its underside is seen, not
+  // only its face, and little beyond it.
+  for (double dx : {-0.7, -0.3})
+    for (double y = 0.6; y <= 3.4; y += 0.4)
+      planner.add_scan(testing::lidar_scan(slabbed, {west.x() + dx, y, 0.75}, 1.5, 720));
+  const double joining_m3 = c.config.frontier_unknown_fraction * planner.gain().region_volume_m3();
+  ASSERT_GT(planner.gain().unknown_volume_m3(planner.gain().eye_W(west)), c.config.zero_gain_m3)
+      << "the fixture must leave the frontier something to see (joining: " << joining_m3 << ")";
+
+  // Drive each path to its end and plan again.
+  Pose2_5 robot = at(-30);
+  PlanResult r;
+  int cycles = 0;
+  for (; cycles < 6; ++cycles) {
+    r = planner.plan(robot, t++);
+    if (r.status != PlanStatus::kExploring) break;
+    ASSERT_EQ(r.mode, "global");
+    ASSERT_GE(r.path.waypoints_W.size(), 2u) << "a path that ends under the robot, cycle " << cycles;
+    EXPECT_GE((r.path.waypoints_W.back() - robot.position_W).head<2>().norm(), 1.0) << cycles;
+    expect_drivable(planner, r.path);
+    robot.position_W = r.path.waypoints_W.back();
+  }
+  EXPECT_EQ(r.status, PlanStatus::kDone);
+  EXPECT_TRUE(planner.frontiers().empty());
+  ASSERT_GE(cycles, 1);  // it drove to the slab first
+  EXPECT_NEAR((robot.position_W - west).head<2>().norm(), 1.2, 0.01);
+}
+
 TEST(Gbp, FullyKnownRoomIsDone) {
   testing::AnalyticWorld w;
   w.add_room(0, 0, 8, 6, 3.0);
