@@ -411,6 +411,7 @@ PlanResult GbpPlanner::plan(const Pose2_5& robot, double t_s) {
   current_ = Path{};
   build_local_graph(*root);
   if (auto path = local_step(result)) {
+    *path = start_at_robot(trav_, robot.position_W, *path);
     result.path = *path;
     result.mode = "local";
     commit(std::move(*path), t_s, "local");
@@ -423,6 +424,7 @@ PlanResult GbpPlanner::plan(const Pose2_5& robot, double t_s) {
     return finish(result);
   }
   if (auto path = global_step(add_global(*root, last_trajectory_), result)) {
+    *path = start_at_robot(trav_, robot.position_W, *path);
     result.path = *path;
     result.mode = "global";
     commit(std::move(*path), t_s, "global");

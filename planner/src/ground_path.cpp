@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "oto/planner/path_smoothing.hpp"
 #include "oto/planner/roadmap.hpp"
@@ -60,6 +61,39 @@ Path drive_path(const TraversabilityMap& trav, const std::vector<Eigen::Vector3d
     const auto cell = trav.floor_under(p);
     return cell && trav.clearance_m(*cell) >= arc_clearance;
   });
+}
+
+Path start_at_robot(const TraversabilityMap& trav, const Eigen::Vector3d& robot_W, const Path& path,
+                    double max_join_m) {
+  const auto& w = path.waypoints_W;
+  if (w.size() < 2) return path;
+  const auto robot_cell = trav.floor_under(robot_W);
+  if (!robot_cell) return path;
+  const double step = 0.5 * trav.map().resolution_m();
+  // Least clearance of the path walked so far, and of where the robot stands.
+  double need = std::min(trav.comfort_clearance_m(), trav.clearance_m(*robot_cell));
+  double walked = 0.0;
+  std::optional<Eigen::Vector3d> join;
+  size_t rest = 0;  // first waypoint after the join point
+  for (size_t k = 1; k < w.size() && walked < max_join_m; ++k) {
+    const double len = (w[k] - w[k - 1]).norm();
+    const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+    for (int i = 1; i <= n && walked < max_join_m; ++i) {
+      const Eigen::Vector3d q = w[k - 1] + (w[k] - w[k - 1]) * (static_cast<double>(i) / n);
+      walked += len / n;
+      const auto cell = trav.floor_under(q);
+      need = std::min(need, cell ? trav.clearance_m(*cell) : 0.0);
+      if (straight_traversable(trav, robot_W, q, need - 0.02)) {
+        join = q;
+        rest = i == n ? k + 1 : k;
+      }
+    }
+  }
+  if (!join) return path;
+  Path out;
+  out.waypoints_W = {robot_W, *join};
+  out.waypoints_W.insert(out.waypoints_W.end(), w.begin() + static_cast<std::ptrdiff_t>(rest), w.end());
+  return out;
 }
 
 PolylinePrefix polyline_prefix(const std::vector<Eigen::Vector3d>& points_W, double length_m) {

@@ -175,7 +175,7 @@ PlanResult NbvpPlanner::plan(const Pose2_5& robot, double /*t_s*/) {
   boxed_in_cycles_ = tree_.size() == 1 ? boxed_in_cycles_ + 1 : 0;
   idle_cycles_ = gain_found() ? 0 : idle_cycles_ + 1;
   if (gain_found()) {
-    result.path = execute(best);
+    result.path = start_at_robot(trav_, robot.position_W, execute(best));
     result.selected_viewpoints = best_branch_.size() - 1;
     result.tour_gain = tree_[best].value;
     result.target_weight = tree_[best].gain_m3;

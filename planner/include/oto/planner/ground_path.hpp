@@ -19,6 +19,16 @@ namespace oto::planner {
 // traversable edges). The first and last points are kept.
 Path drive_path(const TraversabilityMap& trav, const std::vector<Eigen::Vector3d>& points_W);
 
+// The path from where the robot stands: a straight first leg from robot_W
+// to the farthest point of path's first max_join_m that it reaches with the
+// clearance the path keeps up to there, then the rest of path. Planners
+// start paths at graph vertices (cell centres, up to a cell or more from the
+// robot) and the vehicle, steering from where it is, would otherwise drive a
+// leg nobody checked toward a later waypoint (GBP's contact with a crate on
+// the maze, seed 2). Unchanged if no point is reachable.
+Path start_at_robot(const TraversabilityMap& trav, const Eigen::Vector3d& robot_W, const Path& path,
+                    double max_join_m = 3.0);
+
 // The first length_m of a polyline, cut inside the segment where that length
 // is reached; `next` is the index of the first vertex after the cut
 // (points.size() if the polyline is no longer than length_m).
