@@ -104,6 +104,7 @@ void Vehicle::set_path(const Path& path) {
   // and switches once it is slow enough, instead of swinging wide at speed.
   if (!next.empty() && !track_.empty() && state_.speed_mps > speed_for_turn(next) + kSwitchSlack_mps) {
     pending_ = std::move(next);
+    pending_path_ = path;
     return;
   }
   track_ = std::move(next);
@@ -211,7 +212,11 @@ StepOutcome Vehicle::step(double dt_s) {
   if (pending_) {
     pending_speed = speed_for_turn(*pending_);
     if (track_.empty() || state_.speed_mps <= pending_speed + kSwitchSlack_mps) {
-      track_ = std::move(*pending_);
+      // From where the vehicle is now, not where it was when the path came:
+      // steering from here onto the old start cut across ground the planner
+      // never checked (GBP on the maze, seed 5: braking 0.4 m past the new
+      // path's start, then straight for its second waypoint, into a wall).
+      track_ = make_track(pending_path_);
       pending_.reset();
     }
   }

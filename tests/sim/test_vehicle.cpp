@@ -200,6 +200,37 @@ TEST(Vehicle, SharpNewPathWaitsWhileBrakingOnTheOldOne) {
 }
 
 
+TEST(Vehicle, APathTakenAfterBrakingIsJoinedFromWhereTheVehicleIs) {
+  // GBP on the maze, seed 5: a path starting where the vehicle was and
+  // turning sharply came at speed; the vehicle braked 0.4 m on along its old
+  // path, then steered from there onto the new path's first leg, cutting
+  // across its corner into a wall the path kept clear of. It must drive back
+  // to where the path starts and turn there.
+  TriangleMesh m = open_floor();
+  testing::add_box(m, {10.45f, -3, 0}, {11.5f, -0.5f, 1});  // beside the new path's first leg, past its start
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  const VehicleConfig cfg;
+  Vehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  v.set_path(path_of({{40, 0, 0}}));
+  while (v.state().pose.position_W.x() < 10.0) v.step(kDt);
+  ASSERT_NEAR(v.state().speed_mps, cfg.max_speed_mps, 1e-9);
+  const Eigen::Vector3d start = v.state().pose.position_W;
+  v.set_path(path_of({start, {start.x(), -10, 0}}));
+  double max_x = 0.0, max_x_beside_the_wall = 0.0;
+  for (int i = 0; i < 5000 && v.has_path(); ++i) {
+    v.step(kDt);
+    const Eigen::Vector3d p = v.state().pose.position_W;
+    max_x = std::max(max_x, p.x());
+    if (p.y() < -0.2) max_x_beside_the_wall = std::max(max_x_beside_the_wall, p.x());
+  }
+  EXPECT_GT(max_x, start.x() + 0.3);  // it did brake past the start (the case at hand)
+  EXPECT_LT(max_x_beside_the_wall, start.x() + 0.1);
+  EXPECT_EQ(v.refused_steps(), 0);
+  EXPECT_EQ(v.collision_events(), 0);
+  EXPECT_NEAR(v.state().pose.position_W.y(), -10.0, 0.3);
+}
+
 TEST(Vehicle, ReversalOnACollinearPathWaitsForItsVertex) {
   // Garage tare seed 1 at t = 705.9 s: a path ran 2.1 m ahead along the
   // vehicle's line and came back along it. Its return leg, on the line the

@@ -84,6 +84,7 @@ class Vehicle {
   VehicleState state_;
   Track track_;
   std::optional<Track> pending_;  // next path, taken once slow enough
+  Path pending_path_;             // as planned: its track is rebuilt from where the vehicle is then
   int refused_steps_ = 0;
   int collision_events_ = 0;
   static constexpr double kContactSeparation_m = 1.0;  // about a vehicle length
