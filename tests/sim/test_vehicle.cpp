@@ -165,6 +165,13 @@ TEST(Vehicle, FollowsAPathThatReversesOntoItself) {
   EXPECT_NEAR(v.state().pose.position_W.y(), 5.0, 0.3);
 }
 
+// Along +x from the origin until x = 10, at full speed there.
+void run_up_to_x10(Vehicle& v, const VehicleConfig& cfg) {
+  v.set_path(path_of({{40, 0, 0}}));
+  while (v.state().pose.position_W.x() < 10.0) v.step(kDt);
+  ASSERT_NEAR(v.state().speed_mps, cfg.max_speed_mps, 1e-9);
+}
+
 TEST(Vehicle, SharpNewPathWaitsWhileBrakingOnTheOldOne) {
   // At full speed along +x, a replan sends the vehicle left (a 90 degree
   // turn at its position). It must not swing wide: it brakes on the old
@@ -174,9 +181,7 @@ TEST(Vehicle, SharpNewPathWaitsWhileBrakingOnTheOldOne) {
   const Terrain terrain(caster, BodyConfig{});
   const VehicleConfig cfg;
   Vehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
-  v.set_path(path_of({{40, 0, 0}}));
-  while (v.state().pose.position_W.x() < 10.0) v.step(kDt);
-  ASSERT_NEAR(v.state().speed_mps, cfg.max_speed_mps, 1e-9);
+  ASSERT_NO_FATAL_FAILURE(run_up_to_x10(v, cfg));
   const double x_switch = v.state().pose.position_W.x();
   v.set_path(path_of({{x_switch, 10, 0}}));
   double max_dx = 0.0, min_y = 0.0, y_while_fast = 0.0;
@@ -212,9 +217,7 @@ TEST(Vehicle, APathTakenAfterBrakingIsJoinedFromWhereTheVehicleIs) {
   const Terrain terrain(caster, BodyConfig{});
   const VehicleConfig cfg;
   Vehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
-  v.set_path(path_of({{40, 0, 0}}));
-  while (v.state().pose.position_W.x() < 10.0) v.step(kDt);
-  ASSERT_NEAR(v.state().speed_mps, cfg.max_speed_mps, 1e-9);
+  ASSERT_NO_FATAL_FAILURE(run_up_to_x10(v, cfg));
   const Eigen::Vector3d start = v.state().pose.position_W;
   v.set_path(path_of({start, {start.x(), -10, 0}}));
   double max_x = 0.0, max_x_beside_the_wall = 0.0;
