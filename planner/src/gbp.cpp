@@ -333,7 +333,7 @@ std::optional<Path> GbpPlanner::reconnect(int robot_vertex, PlanResult& result) 
     // frontier the robot cannot get closer to is done (as one it stands on).
     // Routing to it anyway was a path that ends under the robot, every cycle
     // (indoor seed 8, stuck).
-    if (!route || (trav_.base_W(route->cells.back()) - robot.base_W).head<2>().norm() < kFrontierReached_m) {
+    if (!route || (trav_.base_W(route->cells.back()) - robot.base_W).norm() < kFrontierReached_m) {
       std::erase(frontiers_, f);
       continue;
     }

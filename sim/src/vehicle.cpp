@@ -103,8 +103,7 @@ void Vehicle::set_path(const Path& path) {
   // turn allows: the vehicle brakes along the path it is on (which was clear)
   // and switches once it is slow enough, instead of swinging wide at speed.
   if (!next.empty() && !track_.empty() && state_.speed_mps > speed_for_turn(next) + kSwitchSlack_mps) {
-    pending_ = std::move(next);
-    pending_path_ = path;
+    pending_ = Pending{std::move(next), path};
     return;
   }
   track_ = std::move(next);
@@ -210,13 +209,13 @@ Vehicle::Guidance Vehicle::guidance(Track& t) const {
 StepOutcome Vehicle::step(double dt_s) {
   double pending_speed = 0.0;
   if (pending_) {
-    pending_speed = speed_for_turn(*pending_);
+    pending_speed = speed_for_turn(pending_->track);
     if (track_.empty() || state_.speed_mps <= pending_speed + kSwitchSlack_mps) {
       // From where the vehicle is now, not where it was when the path came:
       // steering from here onto the old start cut across ground the planner
       // never checked (GBP on the maze, seed 5: braking 0.4 m past the new
       // path's start, then straight for its second waypoint, into a wall).
-      track_ = make_track(pending_path_);
+      track_ = make_track(pending_->path);
       pending_.reset();
     }
   }

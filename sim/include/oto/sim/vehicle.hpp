@@ -83,8 +83,14 @@ class Vehicle {
   const Terrain& terrain_;
   VehicleState state_;
   Track track_;
-  std::optional<Track> pending_;  // next path, taken once slow enough
-  Path pending_path_;             // as planned: its track is rebuilt from where the vehicle is then
+  // The next path, taken once slow enough: its track as of when it came
+  // (judges the turn) and the path as planned (tracked from where the
+  // vehicle is when it is taken).
+  struct Pending {
+    Track track;
+    Path path;
+  };
+  std::optional<Pending> pending_;
   int refused_steps_ = 0;
   int collision_events_ = 0;
   static constexpr double kContactSeparation_m = 1.0;  // about a vehicle length
