@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -75,21 +76,41 @@ Vehicle::Vehicle(const VehicleConfig& config, const Terrain& terrain, const Pose
   state_.pose = start;
 }
 
-Vehicle::Track Vehicle::make_track(const Path& path) const {
+Vehicle::Track Vehicle::make_track(const Path& path, bool moved_since_planned) const {
   Track t;
-  if (path.waypoints_W.empty()) return t;
+  const auto& in = path.waypoints_W;
+  if (in.empty()) return t;
   // Start from where the vehicle is, so the first segment is well defined.
   auto& w = t.path.waypoints_W;
+  const Eigen::Vector2d p = xy(state_.pose.position_W);
   w.push_back(state_.pose.position_W);
-  // Waypoints within half a lookahead of the vehicle are where it already is
-  // (a planner starts its path at the centre of the robot's cell): joining
-  // them would mean a turn on the spot towards a point a few cm behind.
-  size_t first = 0;
-  while (first + 1 < path.waypoints_W.size() &&
-         (xy(path.waypoints_W[first]) - xy(w[0])).norm() < 0.5 * config_.lookahead_m)
-    ++first;
-  for (size_t i = first; i < path.waypoints_W.size(); ++i)
-    if ((xy(path.waypoints_W[i]) - xy(w.back())).norm() > 1e-6) w.push_back(path.waypoints_W[i]);
+  // Waypoints within half a lookahead of the vehicle are where it already is.
+  size_t next = 0;  // first waypoint still to be driven to
+  if (!moved_since_planned) {
+    // A planner starts its path at the centre of the robot's cell: joining
+    // it there would mean a turn on the spot towards a point a few cm behind.
+    while (next + 1 < in.size() && (xy(in[next]) - p).norm() < 0.5 * config_.lookahead_m) ++next;
+  } else {
+    // The vehicle braked on past the start of a path that waited: it joins
+    // the path at the closest point of the segments leaving those waypoints,
+    // first driving there if it is off by more than a corner's reach.
+    // Steering straight for the first waypoint beyond them cut across ground
+    // the planner never checked (GBP on the maze, seed 2, t = 702 s: up to
+    // 0.3 m off the planned leg, into a wall corner).
+    double join_dist = std::numeric_limits<double>::infinity();
+    Eigen::Vector3d join = in[0];
+    for (size_t k = 0; k + 1 < in.size() && (xy(in[k]) - p).norm() < 0.5 * config_.lookahead_m; ++k) {
+      const Eigen::Vector3d q = in[k] + project(p, xy(in[k]), xy(in[k + 1])) * (in[k + 1] - in[k]);
+      if ((xy(q) - p).norm() < join_dist) {
+        join_dist = (xy(q) - p).norm();
+        join = q;
+        next = k + 1;
+      }
+    }
+    if (next > 0 && join_dist > kCornerReach_m) w.push_back(join);
+  }
+  for (size_t i = next; i < in.size(); ++i)
+    if ((xy(in[i]) - xy(w.back())).norm() > 1e-6) w.push_back(in[i]);
   if (w.size() < 2) return Track{};
   t.cumulative_m.assign(1, 0.0);
   for (size_t i = 1; i < w.size(); ++i) t.cumulative_m.push_back(t.cumulative_m.back() + (xy(w[i]) - xy(w[i - 1])).norm());
@@ -97,7 +118,7 @@ Vehicle::Track Vehicle::make_track(const Path& path) const {
 }
 
 void Vehicle::set_path(const Path& path) {
-  Track next = make_track(path);
+  Track next = make_track(path, false);
   pending_.reset();
   // A new path that turns away from the heading is not taken faster than the
   // turn allows: the vehicle brakes along the path it is on (which was clear)
@@ -215,7 +236,7 @@ StepOutcome Vehicle::step(double dt_s) {
       // steering from here onto the old start cut across ground the planner
       // never checked (GBP on the maze, seed 5: braking 0.4 m past the new
       // path's start, then straight for its second waypoint, into a wall).
-      track_ = make_track(pending_->path);
+      track_ = make_track(pending_->path, true);
       pending_.reset();
     }
   }

@@ -234,6 +234,59 @@ TEST(Vehicle, APathTakenAfterBrakingIsJoinedFromWhereTheVehicleIs) {
   EXPECT_NEAR(v.state().pose.position_W.y(), -10.0, 0.3);
 }
 
+TEST(Vehicle, APathTakenAfterBrakingALittleIsJoinedWhereItIsClosest) {
+  // GBP on the maze, seed 2, t = 702 s: a sharp path that waited while the
+  // vehicle braked was taken less than half a lookahead past its start. The
+  // vehicle dropped that start as "where it already is" and steered straight
+  // for the far end of the long first leg, along a line up to 0.3 m off the
+  // leg, into a wall corner the leg kept clear of. It must get onto the leg
+  // first and then follow it.
+  const VehicleConfig cfg;
+  TriangleMesh m = open_floor();
+  // The new path's first leg runs along x = x0 (the vehicle's x when the
+  // path comes, about 0.24 m); a wall 0.4 m beside it from 0.5 m on.
+  testing::add_box(m, {0.64f, -4, 0}, {1.5f, -0.5f, 1});
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  Vehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  v.set_path(path_of({{40, 0, 0}}));
+  while (v.state().speed_mps < 1.1) v.step(kDt);
+  const Eigen::Vector3d start = v.state().pose.position_W;
+  ASSERT_NEAR(start.x(), 0.24, 0.03);
+  v.set_path(path_of({start, {start.x(), -10, 0}}));
+  double max_x = 0.0, max_dx_beside_the_wall = -1.0;
+  for (int i = 0; i < 5000 && v.has_path(); ++i) {
+    v.step(kDt);
+    const Eigen::Vector3d p = v.state().pose.position_W;
+    max_x = std::max(max_x, p.x());
+    if (p.y() < -0.3) max_dx_beside_the_wall = std::max(max_dx_beside_the_wall, p.x() - start.x());
+  }
+  // It braked on past the start, but by less than half a lookahead (the case at hand).
+  EXPECT_GT(max_x - start.x(), 0.15);
+  EXPECT_LT(max_x - start.x(), 0.5 * cfg.lookahead_m);
+  EXPECT_LT(max_dx_beside_the_wall, 0.1);
+  EXPECT_EQ(v.refused_steps(), 0);
+  EXPECT_NEAR(v.state().pose.position_W.y(), -10.0, 0.3);
+}
+
+TEST(Vehicle, APathStartingAFewCentimetresBehindIsJoinedWithoutTurning) {
+  // A planner starts its path at the centre of the robot's map cell: the
+  // vehicle drives on along the path instead of turning back to that point.
+  const TriangleMesh m = open_floor();
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{0.04, 0, 0}, -std::numbers::pi / 2});
+  v.set_path(path_of({{0, 0.05, 0}, {0, -10, 0}}));
+  double max_yaw_change = 0.0;
+  for (int i = 0; i < 5000 && v.has_path(); ++i) {
+    v.step(kDt);
+    max_yaw_change = std::max(
+        max_yaw_change, std::abs(std::remainder(v.state().pose.yaw_rad + std::numbers::pi / 2, 2 * std::numbers::pi)));
+  }
+  EXPECT_LT(max_yaw_change, 0.2);
+  EXPECT_NEAR(v.state().pose.position_W.y(), -10.0, 0.3);
+}
+
 TEST(Vehicle, ReversalOnACollinearPathWaitsForItsVertex) {
   // Garage tare seed 1 at t = 705.9 s: a path ran 2.1 m ahead along the
   // vehicle's line and came back along it. Its return leg, on the line the

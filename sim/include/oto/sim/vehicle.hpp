@@ -71,7 +71,9 @@ class Vehicle {
     size_t segment = 0;                // index of the path segment the vehicle is on
     bool empty() const { return path.waypoints_W.empty(); }
   };
-  Track make_track(const Path& path) const;
+  // The path as driven from where the vehicle is; moved_since_planned: the
+  // vehicle is no longer where the planner was (a path that waited).
+  Track make_track(const Path& path, bool moved_since_planned) const;
   Guidance guidance(Track& t) const;
   void advance_projection(Track& t) const;
   double heading_error(const Eigen::Vector2d& carrot) const;
