@@ -305,7 +305,13 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
 
   t0 = Clock::now();
   subspaces_.update_from_local(local, config_.viewpoints.lattice_resolution_m);
-  subspaces_.update_from_frontiers(open_clusters, trav_, 3 * static_cast<size_t>(config_.frontier_cluster_min_cells));
+  // A covered cell reopens once it holds more open reachable frontier cells
+  // than the smallest cluster. Three clusters' worth (the old margin) left a
+  // door's small cluster unheeded while the area behind it showed frontier
+  // only above the walls, out of a ground robot's reach: TARE on the maze,
+  // seed 3, declared done at coverage 0.894 with three rooms never entered
+  // (0.984 with this margin, the same seed and binary otherwise).
+  subspaces_.update_from_frontiers(open_clusters, trav_, static_cast<size_t>(config_.frontier_cluster_min_cells));
   const std::vector<size_t> exploring = subspaces_.exploring();
   result.exploring_subspaces = exploring.size();
   // Global tour over the exploring subspaces, priced on the roadmap.
