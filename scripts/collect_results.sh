@@ -4,8 +4,10 @@
 # trials.csv, coverage_time.csv), runs.md, bench.json, each world's cap,
 # the plots, every trial's summary.json (the tree kept, so
 # scripts/summarize_runs.py and `oto_bench report` still read it), and the
-# OTO renders of the lowest seed per world. Trajectories, metrics and logs
-# stay in the bench folder (about 5 MB per trial).
+# OTO renders of the lowest seed per world, and each trial's metrics.csv and
+# planner_cycles.csv thinned (below) so that the report and the plots can be
+# made again from the copy. Trajectories, renders of other seeds and logs
+# stay in the bench folder (about 3 MB per trial).
 #   scripts/collect_results.sh BENCH_DIR OUT_DIR [ORACLE_BENCH_DIR]
 # With ORACLE_BENCH_DIR (a bench of --methods oracle, see README), its
 # summaries and runs.md go to OUT_DIR/oracle/. Run `oto_bench report` on
@@ -40,6 +42,30 @@ copy_summaries() {  # copy_summaries FROM TO
     done
 }
 copy_summaries "$bench" "$stage"
+
+# metrics.csv: a row every 5 s of sim time, the last one, and the first rows
+# at coverage 0.90 and 0.95, so the report's time-to-coverage is the same as
+# from the full file. planner_cycles.csv: every 10th cycle and the last (the
+# runtime plots are medians over 80 bins of a run: close, not identical).
+thin_metrics() {
+  awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) { if ($i == "time_s") t = i; if ($i == "coverage") c = i }
+                     if (!t || !c) { print FILENAME ": no time_s or coverage column" > "/dev/stderr"; exit 3 }
+                     print; next }
+           { last = $0; keep = 0; b = int($t / 5)
+             if (NR == 2 || b != bin) keep = 1
+             if (!at90 && $c >= 0.90) { at90 = 1; keep = 1 }
+             if (!at95 && $c >= 0.95) { at95 = 1; keep = 1 }
+             if (keep) { print; bin = b; printed = NR } }
+           END { if (NR > 1 && printed != NR) print last }' "$1"
+}
+thin_cycles() {
+  awk 'NR == 1 || NR % 10 == 2 { print; printed = NR } { last = $0 } END { if (NR > 1 && printed != NR) print last }' "$1"
+}
+(cd "$bench" && find . -path './logs' -prune -o -name summary.json -print) | while read -r f; do
+  d=$(dirname "$f")
+  if [[ -f "$bench/$d/metrics.csv" ]]; then thin_metrics "$bench/$d/metrics.csv" > "$stage/$d/metrics.csv"; fi
+  if [[ -f "$bench/$d/planner_cycles.csv" ]]; then thin_cycles "$bench/$d/planner_cycles.csv" > "$stage/$d/planner_cycles.csv"; fi
+done
 
 # The OTO renders of each world's lowest seed.
 mkdir -p "$stage/renders"

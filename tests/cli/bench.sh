@@ -4,12 +4,14 @@
 # bench stopped by SIGTERM (signal forwarded to its trials, nothing
 # half-written) then resumed; a stale staging folder and a trial folder
 # without summary.json are cleaned up / run again; SIGINT stops a bench too,
-# and a second bench in a busy folder is refused.
+# and a second bench in a busy folder is refused; the folder
+# scripts/collect_results.sh makes of a bench remakes its report.
 # With --cap-factor 0.5 tare hits the cap: ">" in table.md, and the sharded
 # bench (which cannot know the cap) leaves tare out at merge until --resume.
 #   tests/cli/bench.sh BUILD_BIN_DIR SOURCE_DIR
 set -uo pipefail
 BENCH="$1/oto_bench"
+ROOT="$2"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fails=0
@@ -75,6 +77,13 @@ if /usr/bin/python3 -c "import matplotlib" 2> /dev/null; then
 else
   grep -q "no plots" "$T/report.log" && echo "ok   no matplotlib: a note" || fail "no note without matplotlib"
 fi
+
+# The folder collect_results.sh makes to commit remakes the same report.
+"$ROOT/scripts/collect_results.sh" "$T/whole" "$T/collected" > "$T/collect.log" 2>&1 || fail "collect_results.sh: exit $?: $(cat "$T/collect.log")"
+"$BENCH" report --out "$T/collected" --no-plots > "$T/report-collected.log" 2>&1 || fail "report of the collected folder: exit $?"
+[[ $(wc -l < "$T/collected/mini/oto/seed-1/metrics.csv") -lt $(wc -l < "$T/whole/mini/oto/seed-1/metrics.csv") ]] || fail "metrics.csv not thinned"
+cmp "$T/whole/table.csv" "$T/collected/table.csv" && cmp "$T/whole/coverage_time.csv" "$T/collected/coverage_time.csv" \
+  && echo "ok   collected folder: same table.csv and coverage_time.csv" || fail "collected folder's report differs"
 
 # SIGINT while the first trials run.
 "$BENCH" "${COMMON[@]}" --jobs 2 --out "$T/int" > "$T/int.log" 2>&1 &
