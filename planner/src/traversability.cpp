@@ -1,6 +1,7 @@
 #include "oto/planner/traversability.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 
@@ -157,19 +158,30 @@ double TraversabilityMap::clearance_m(size_t cell) const {
 
 bool TraversabilityMap::supported(size_t cell) const {
   // The footprint must stand on floor all round, not on the top of a wall:
-  // every 8-neighbour has floor at the same height or a step up or down.
+  // every 8-neighbour has floor at the same height or a step up or down
+  // (the nearest to the cell's height counts). And the floor round it spans
+  // at most one step: a stray hit at a box's corner, one cell up, is floor
+  // between the ground and the box top, a step below and above it, and made
+  // a staircase onto a 0.64 m crate (TARE on the maze, seed 2, t = 637 s).
+  // A ramp of up to 26° rises less than a cell over the 3 x 3 cells.
   const auto l = map_.grid().local(cell);
   const auto& g = map_.grid();
+  int lowest = 0, highest = 0;
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       if (dx == 0 && dy == 0) continue;
-      bool found = false;
-      for (int dz = -config_.max_step_cells; dz <= config_.max_step_cells && !found; ++dz)
-        found = g.contains_local(l.x() + dx, l.y() + dy, l.z() + dz) &&
-                is_floor(g.index_of_local(l.x() + dx, l.y() + dy, l.z() + dz));
+      std::optional<int> found;
+      for (int k = 0; k <= 2 * config_.max_step_cells && !found; ++k) {
+        const int dz = (k + 1) / 2 * (k % 2 ? 1 : -1);  // 0, +1, -1, +2, -2, ...
+        if (g.contains_local(l.x() + dx, l.y() + dy, l.z() + dz) &&
+            is_floor(g.index_of_local(l.x() + dx, l.y() + dy, l.z() + dz)))
+          found = dz;
+      }
       if (!found) return false;
+      lowest = std::min(lowest, *found);
+      highest = std::max(highest, *found);
     }
-  return true;
+  return highest - lowest <= config_.max_step_cells;
 }
 
 double TraversabilityMap::compute_clearance(size_t cell) const {

@@ -124,6 +124,45 @@ TEST(Traversability, TopOfALowWallIsNotFloor) {
   EXPECT_TRUE(trav.is_traversable(*floor));
 }
 
+TEST(Traversability, NoStairsOntoACrateThroughAStepTooHigh) {
+  // TARE on the maze, seed 2, t = 637 s: stray hits one cell up round a
+  // 0.64 m crate were floor with the ground a step below and the crate top a
+  // step above, and the planner climbed the crate. Here a 0.35 m plinth,
+  // one cell wide, round a 0.64 m crate: each is one map layer above the
+  // last, each step is higher than the vehicle's (0.25 m). The ground must
+  // not connect to the crate top, and the room's floor must stay connected.
+  testing::AnalyticWorld w;
+  w.add_room(0, 0, 10, 6, 3.0);
+  // Faces on cell boundaries (x, y = -1 + 0.3 k), tops inside layers 1 and 2.
+  w.boxes.emplace_back(Eigen::Vector3d(3.8, 2.0, 0), Eigen::Vector3d(5.9, 4.1, 0.35));
+  w.boxes.emplace_back(Eigen::Vector3d(4.1, 2.3, 0), Eigen::Vector3d(5.6, 3.8, 0.64));
+  OccupancyMap::Config c = map_config();
+  c.bounds_W = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(11, 7, 4));
+  OccupancyMap map(c);
+  for (double x : {1.0, 2.5, 7.5, 9.0})
+    for (double y : {0.6, 3.0, 5.4}) map.insert(testing::lidar_scan(w, {x, y, 0.75}));
+  for (double x : {4.0, 5.5}) for (double y : {0.8, 5.2}) map.insert(testing::lidar_scan(w, {x, y, 0.75}));
+  const TraversabilityMap trav(map, TraversabilityMap::Config{});
+  const auto floor = trav.floor_near({1.0, 3.0, 0.3}, 1.0, 0.0);
+  const auto far_floor = trav.floor_near({9.0, 3.0, 0.3}, 1.0, 0.0);
+  ASSERT_TRUE(floor && far_floor);
+  EXPECT_TRUE(astar(trav, *floor, *far_floor).has_value());
+  const DistanceField field(trav, *floor, 1e6);
+  // The map does hold the crate top and the plinth as floors of their layers.
+  size_t tops = 0, plinths = 0, reached = 0;
+  for (double x = 3.95; x < 5.9; x += 0.3)
+    for (double y = 2.15; y < 4.1; y += 0.3) {
+      const bool on_crate = x > 4.1 && x < 5.6 && y > 2.3 && y < 3.8;
+      const auto cell = map.index_W({x, y, on_crate ? 0.6 : 0.3});
+      if (!cell || !trav.is_floor(*cell)) continue;
+      ++(on_crate ? tops : plinths);
+      if (field.distance_m(*cell)) ++reached;
+    }
+  EXPECT_GT(tops, 4u);
+  EXPECT_GT(plinths, 8u);
+  EXPECT_EQ(reached, 0u);
+}
+
 // Invalidating only what the changed cells can reach must give the answers
 // of a map that forgets everything: drive up the ramp scan by scan, query
 // every cell after each (so stale answers would be cached), and compare each
