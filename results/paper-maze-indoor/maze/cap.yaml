@@ -1,3 +1,3 @@
-# oto_bench: methods other than oto on maze stop at 2.000 x the longest oto exploration time (2485.000 s, seed 1)
+# oto_bench: methods other than oto on maze stop at 2.000 x the longest oto exploration time (2545.000 s, seed 9)
 sim:
-  time_cap_s: 4970.000
+  time_cap_s: 5090.000
