@@ -22,7 +22,7 @@ std::optional<size_t> floor_nearest_height(const TraversabilityMap& trav, const 
   const auto n = static_cast<int64_t>(std::ceil(window_m / map.resolution_m()));
   // Nearest first: 0, +1, -1, +2, -2, ... (up before down on ties).
   for (int64_t k = 0; k <= 2 * n; ++k) {
-    const int64_t dz = (k + 1) / 2 * (k % 2 ? 1 : -1);
+    const int64_t dz = nearest_first_offset(static_cast<int>(k));
     if (!g.contains_local(l.x(), l.y(), l.z() + dz)) continue;
     const size_t c = g.index_of_local(l.x(), l.y(), l.z() + dz);
     if (trav.is_traversable(c)) return c;

@@ -1,8 +1,8 @@
 #include "oto/planner/traversability.hpp"
 
 #include <algorithm>
-#include <optional>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace oto::planner {
@@ -172,7 +172,7 @@ bool TraversabilityMap::supported(size_t cell) const {
       if (dx == 0 && dy == 0) continue;
       std::optional<int> found;
       for (int k = 0; k <= 2 * config_.max_step_cells && !found; ++k) {
-        const int dz = (k + 1) / 2 * (k % 2 ? 1 : -1);  // 0, +1, -1, +2, -2, ...
+        const int dz = nearest_first_offset(k);
         if (g.contains_local(l.x() + dx, l.y() + dy, l.z() + dz) &&
             is_floor(g.index_of_local(l.x() + dx, l.y() + dy, l.z() + dz)))
           found = dz;

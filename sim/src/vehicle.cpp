@@ -101,8 +101,9 @@ Vehicle::Track Vehicle::make_track(const Path& path, bool moved_since_planned) c
     Eigen::Vector3d join = in[0];
     for (size_t k = 0; k + 1 < in.size() && (xy(in[k]) - p).norm() < 0.5 * config_.lookahead_m; ++k) {
       const Eigen::Vector3d q = in[k] + project(p, xy(in[k]), xy(in[k + 1])) * (in[k + 1] - in[k]);
-      if ((xy(q) - p).norm() < join_dist) {
-        join_dist = (xy(q) - p).norm();
+      const double d = (xy(q) - p).norm();
+      if (d < join_dist) {
+        join_dist = d;
         join = q;
         next = k + 1;
       }

@@ -38,6 +38,13 @@ OccupancyMap::Config map_config() {
   return c;
 }
 
+// The same cells round a 10 x 6 m room (testing::AnalyticWorld::add_room).
+OccupancyMap::Config room_map_config() {
+  OccupancyMap::Config c = map_config();
+  c.bounds_W = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(11, 7, 4));
+  return c;
+}
+
 void drive_and_map(const TwoDecks& w, OccupancyMap& map, double x_end) {
   for (double x = 1.0; x <= x_end; x += 1.0) map.insert(testing::lidar_scan(w.world, {x, 3.0, w.ground(x) + 0.75}));
 }
@@ -104,9 +111,7 @@ TEST(Traversability, TopOfALowWallIsNotFloor) {
   testing::AnalyticWorld w;
   w.add_room(0, 0, 10, 6, 3.0);
   w.boxes.emplace_back(Eigen::Vector3d(4.95, 1, 0), Eigen::Vector3d(5.25, 5, 0.5));
-  OccupancyMap::Config c = map_config();
-  c.bounds_W = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(11, 7, 4));
-  OccupancyMap map(c);
+  OccupancyMap map(room_map_config());
   for (double x : {1.5, 3.0, 7.0, 8.5})
     for (double y : {0.6, 3.0, 5.4}) map.insert(testing::lidar_scan(w, {x, y, 0.75}));
   const TraversabilityMap trav(map, TraversabilityMap::Config{});
@@ -136,9 +141,7 @@ TEST(Traversability, NoStairsOntoACrateThroughAStepTooHigh) {
   // Faces on cell boundaries (x, y = -1 + 0.3 k), tops inside layers 1 and 2.
   w.boxes.emplace_back(Eigen::Vector3d(3.8, 2.0, 0), Eigen::Vector3d(5.9, 4.1, 0.35));
   w.boxes.emplace_back(Eigen::Vector3d(4.1, 2.3, 0), Eigen::Vector3d(5.6, 3.8, 0.64));
-  OccupancyMap::Config c = map_config();
-  c.bounds_W = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(11, 7, 4));
-  OccupancyMap map(c);
+  OccupancyMap map(room_map_config());
   for (double x : {1.0, 2.5, 7.5, 9.0})
     for (double y : {0.6, 3.0, 5.4}) map.insert(testing::lidar_scan(w, {x, y, 0.75}));
   for (double x : {4.0, 5.5}) for (double y : {0.8, 5.2}) map.insert(testing::lidar_scan(w, {x, y, 0.75}));

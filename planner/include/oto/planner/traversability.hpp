@@ -22,6 +22,10 @@
 
 namespace oto::planner {
 
+// The k-th height offset of a column search, nearest first and up before
+// down on ties: 0, +1, -1, +2, -2, ...
+constexpr int nearest_first_offset(int k) { return (k + 1) / 2 * (k % 2 ? 1 : -1); }
+
 class TraversabilityMap {
  public:
   struct Config {
@@ -135,7 +139,7 @@ void TraversabilityMap::for_each_neighbour_local(size_t cell, F&& f) const {
       if (dx == 0 && dy == 0) continue;
       // Prefer the same height, then one step up or down.
       for (int k = 0; k <= 2 * config_.max_step_cells; ++k) {
-        const int dz = (k + 1) / 2 * (k % 2 ? 1 : -1);
+        const int dz = nearest_first_offset(k);
         if (!g.contains_local(l.x() + dx, l.y() + dy, l.z() + dz)) continue;
         const size_t n = g.index_of_local(l.x() + dx, l.y() + dy, l.z() + dz);
         if (is_traversable(n)) {
