@@ -68,7 +68,7 @@ void TraversabilityMap::refresh() {
 }
 
 void TraversabilityMap::invalidate(const std::vector<size_t>& changed_cells) {
-  // The read sets, inverted. compute_floor(c) reads layers z-1..z+1 of c's
+  // The read sets, inverted. compute_floor(c) reads layers z-1..z+2 of c's
   // column and of the columns up to fill_cells_ away along x and along y;
   // compute_clearance(c) reads is_floor(c), the floors of its 8 neighbours
   // (support, max_step_cells up or down) and the states and surface points of
@@ -87,7 +87,7 @@ void TraversabilityMap::invalidate(const std::vector<size_t>& changed_cells) {
   };
   for (size_t cell : changed_cells) {
     const auto l = g.local(cell);
-    for (int64_t z = l.z() - 1; z <= l.z() + 1; ++z)
+    for (int64_t z = l.z() - 2; z <= l.z() + 1; ++z)
       for (int k = -fill_cells_; k <= fill_cells_; ++k) {
         drop_floor(l.x() + k, l.y(), z);
         if (k != 0) drop_floor(l.x(), l.y() + k, z);
@@ -132,15 +132,29 @@ bool TraversabilityMap::compute_floor(size_t cell) const {
     return map_.state_local(x, y, l.z()) == CellState::kFree && map_.state_local(x, y, l.z() - 1) == CellState::kFree;
   };
   if (drop(l.x(), l.y())) return false;
-  auto floor_along = [&](int dx, int dy) {
+  // On a ramp the rings leave gaps whose far side is a layer up or down
+  // (ramp_0 of the garage: a 2.4 m gap between floor at z and at z + 1 kept
+  // GBP at its foot). An unseen cell under known free air, with nothing
+  // known below it, is floor when known floor of its layer lies on one side
+  // and known floor a layer up or down on the other.
+  const bool may_slope = s == CellState::kUnknown && map_.state_local(l.x(), l.y(), l.z() + 1) == CellState::kFree &&
+                         map_.state_local(l.x(), l.y(), l.z() - 1) == CellState::kUnknown;
+  // The layer offset (0, +1, -1) of the first known floor along (dx, dy).
+  auto floor_along = [&](int dx, int dy) -> std::optional<int> {
     for (int k = 1; k <= fill_cells_; ++k) {
       const int64_t x = l.x() + dx * k, y = l.y() + dy * k;
-      if (is_known_floor(x, y, l.z())) return true;
-      if (drop(x, y)) return false;
+      if (is_known_floor(x, y, l.z())) return 0;
+      if (may_slope && is_known_floor(x, y, l.z() + 1)) return 1;
+      if (may_slope && is_known_floor(x, y, l.z() - 1)) return -1;
+      if (drop(x, y)) return std::nullopt;
     }
-    return false;
+    return std::nullopt;
   };
-  return (floor_along(1, 0) && floor_along(-1, 0)) || (floor_along(0, 1) && floor_along(0, -1));
+  auto bridged = [&](int dx, int dy) {
+    const auto a = floor_along(dx, dy), b = floor_along(-dx, -dy);
+    return a && b && (*a == 0 || *b == 0);
+  };
+  return bridged(1, 0) || bridged(0, 1);
 }
 
 uint8_t TraversabilityMap::compute_code(size_t cell) const {

@@ -80,6 +80,35 @@ TEST(Traversability, RampJoinsTheDecks) {
   EXPECT_NEAR(*field.distance_m(*goal), path->cost_m, 1e-9);
 }
 
+// Garage, GBP, seed 2: scans from the foot of a ramp see its surface only
+// in ring bands, each a layer higher than the last, with gaps of 2-3 m
+// between; filling only between floors of one layer left the ramp cut off
+// at its first gap (here 13.35 m; the robot never got onto it). Bridged
+// gaps must connect the lower deck to the bands above, and every floor on
+// the ramp must be at its true height (within a layer).
+TEST(Traversability, RingGapsOnARampAreBridged) {
+  const TwoDecks w;
+  OccupancyMap map(map_config());
+  for (double x : {2.0, 5.0, 8.0}) map.insert(testing::lidar_scan(w.world, {x, 3.0, 0.75}));
+  const TraversabilityMap trav(map, TraversabilityMap::Config{});
+  const auto start = trav.floor_near({2, 3, 0.3}, 1.0, 0.6);
+  ASSERT_TRUE(start);
+  const DistanceField field(trav, *start, 1e6);
+  double reach_x = 0.0;
+  size_t ramp_floors = 0, wrong_height = 0;
+  for (size_t c = 0; c < map.grid().size(); ++c) {
+    if (!trav.is_floor(c)) continue;
+    const Eigen::Vector3d p = trav.base_W(c);
+    if (p.x() < w.kX0 || p.x() > w.kX1 || p.y() < 0.5 || p.y() > 5.5) continue;
+    ++ramp_floors;
+    if (std::abs(p.z() - w.ground(p.x())) > 0.3) ++wrong_height;
+    if (field.distance_m(c)) reach_x = std::max(reach_x, p.x());
+  }
+  EXPECT_GT(ramp_floors, 300u);
+  EXPECT_EQ(wrong_height, 0u);
+  EXPECT_GT(reach_x, 16.0);  // 17.85 m: past two gaps
+}
+
 TEST(Traversability, WallAcrossTheRampCutsTheDecksApart) {
   const TwoDecks w(/*block_ramp=*/true);
   OccupancyMap map(map_config());

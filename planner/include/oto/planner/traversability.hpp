@@ -35,7 +35,9 @@ class TraversabilityMap {
     double comfort_margin_m = 0.45;   // beyond the footprint: closer than this costs extra
     double proximity_cost = 2.0;      // extra step cost (x distance) at the hard margin, 0 at comfort
     int max_step_cells = 1;
-    double floor_fill_m = 3.0;        // unseen floor is filled between known floor this close
+    // Unseen floor is filled between known floor this close (of its layer,
+    // or a layer up or down on the far side: the ring gaps of a ramp).
+    double floor_fill_m = 3.0;
     // Every 8-neighbour must be floor (keeps the robot off wall tops and deck
     // edges). Off only for escaping a pocket: a gap the body fits through with
     // less than a cell to spare each side has walls in the neighbour cells.
