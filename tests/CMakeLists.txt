@@ -41,7 +41,7 @@ oto_test(test_input_errors sim/test_input_errors.cpp)
 if(OTO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_sim bench/bench_sim.cpp)
-  target_link_libraries(bench_sim PRIVATE oto_sim benchmark::benchmark oto_warnings)
+  target_link_libraries(bench_sim PRIVATE oto_sim oto_planner benchmark::benchmark oto_warnings)
   target_compile_definitions(bench_sim PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Harness timing (not google-benchmark): one replay of a route, medians per cycle.
   add_executable(bench_frontier bench/bench_frontier.cpp)

@@ -17,6 +17,10 @@ struct OccupancyMap::InsertScratch {
   octomap::KeyRay ray;
   std::vector<uint32_t> stamp;
   uint32_t generation = 0;
+  // Not scratch: per dense cell, kFree if its node's log-odds is at the lower
+  // clamping bound, kOccupied if at the upper, else 0 (mirrors the tree,
+  // which only update_tree writes).
+  std::vector<uint8_t> clamped;
   std::vector<octomap::point3d> endpoints;
   std::vector<octomap::OcTreeKey> free, occupied;
   std::vector<octomap::OcTreeKey> outside_endpoints, outside_free, outside_occupied;
@@ -82,6 +86,7 @@ OccupancyMap::OccupancyMap(const Config& config)
   hit_offset_.assign(grid_.size(), {128, 128, 128});
   scratch_ = std::make_unique<InsertScratch>();
   scratch_->stamp.assign(grid_.size(), 0);
+  scratch_->clamped.assign(grid_.size(), 0);
 }
 
 Eigen::Vector3d OccupancyMap::surface_W(size_t index) const {
@@ -251,13 +256,25 @@ void OccupancyMap::update_tree(const octomap::Pointcloud& cloud, const octomap::
   sort_unique(s.outside_free);
   sort_unique(s.outside_occupied);
 
-  // Occupied wins over free; free updates first, as OctoMap does.
-  for (const auto& k : s.free)
-    if (!(s.stamp[static_cast<size_t>(dense(k))] & InsertScratch::kOccupied)) tree_->updateNode(k, false, false);
+  // Occupied wins over free; free updates first, as OctoMap does. A node
+  // already clamped in the update's direction is left as it is by
+  // updateNode (its early abort, after a search from the root): skipping
+  // the call gives the same tree and the same changed keys.
+  const float clamp_min = tree_->getClampingThresMinLog(), clamp_max = tree_->getClampingThresMaxLog();
+  auto update = [&](const octomap::OcTreeKey& k, size_t i, bool hit) {
+    const uint8_t direction = hit ? InsertScratch::kOccupied : InsertScratch::kFree;
+    if (s.clamped[i] == direction) return;
+    const float v = tree_->updateNode(k, hit, false)->getLogOdds();
+    s.clamped[i] = v <= clamp_min ? InsertScratch::kFree : v >= clamp_max ? InsertScratch::kOccupied : 0;
+  };
+  for (const auto& k : s.free) {
+    const auto i = static_cast<size_t>(dense(k));
+    if (!(s.stamp[i] & InsertScratch::kOccupied)) update(k, i, false);
+  }
   for (const auto& k : s.outside_free)
     if (!std::binary_search(s.outside_occupied.begin(), s.outside_occupied.end(), k, key_less))
       tree_->updateNode(k, false, false);
-  for (const auto& k : s.occupied) tree_->updateNode(k, true, false);
+  for (const auto& k : s.occupied) update(k, static_cast<size_t>(dense(k)), true);
   for (const auto& k : s.outside_occupied) tree_->updateNode(k, true, false);
 }
 

@@ -1,5 +1,6 @@
-// Simulator speed: ray casting throughput on a world mesh and the real-time
-// factor of a scripted drive (simulator alone, no planner mapping).
+// Simulator speed: ray casting throughput on a world mesh, the real-time
+// factor of a scripted drive (simulator alone, no planner mapping), and the
+// planner map's insertion of the scans along that drive.
 //   build/bin/bench_sim [--benchmark_filter=...]   (worlds/maze.yaml by default;
 //   set OTO_BENCH_WORLD to another world YAML)
 
@@ -8,6 +9,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "oto/planner/occupancy_map.hpp"
 #include "oto/sim/route_driver.hpp"
 #include "oto/sim/scenario.hpp"
 
@@ -84,6 +86,36 @@ void BM_ScriptedDrive(benchmark::State& state) {
   state.counters["sim_s"] = sim_s / state.iterations();
 }
 BENCHMARK(BM_ScriptedDrive)->Unit(benchmark::kSecond)->Iterations(2);
+
+// Scans every 0.4 m along the world's scripted route (2 m/s at 5 Hz), the
+// sensor 0.75 m above the route, facing along it; each iteration inserts
+// them into a fresh map, as a planner does (footprint first, then the scan).
+void BM_MapInsertAlongRoute(benchmark::State& state) {
+  Scenario& s = scenario();
+  const Path route = load_route_csv(s.spec().route_path);
+  std::vector<Scan> scans;
+  std::mt19937_64 rng(1);
+  const auto n = static_cast<size_t>(state.range(0));
+  for (size_t k = 1; k < route.waypoints_W.size() && scans.size() < n; ++k) {
+    const Eigen::Vector3d a = route.waypoints_W[k - 1], b = route.waypoints_W[k];
+    const double yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
+    for (double t = 0.0; t < (b - a).norm() && scans.size() < n; t += 0.4) {
+      const Eigen::Vector3d p = a + (b - a).normalized() * t + Eigen::Vector3d(0, 0, 0.75);
+      scans.push_back(s.lidar().scan(s.caster(), p, yaw, 0.2 * static_cast<double>(scans.size()), rng));
+    }
+  }
+  planner::OccupancyMap::Config config;
+  config.bounds_W = s.spec().bounds_W;
+  config = planner::OccupancyMap::for_start(config, s.start().position_W.z());
+  for (auto _ : state) {
+    planner::OccupancyMap map(config);
+    for (const Scan& scan : scans) map.insert_from_vehicle(scan, 0.75, 0.3, 1.0);
+    benchmark::DoNotOptimize(map.num_known_cells());
+  }
+  state.counters["scans_per_s"] = benchmark::Counter(static_cast<double>(scans.size() * state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_MapInsertAlongRoute)->Arg(300)->Unit(benchmark::kSecond)->Iterations(3);
 
 }  // namespace
 }  // namespace oto::sim

@@ -74,6 +74,45 @@ TEST(OccupancyMap, SavesAnOctomapFile) {
   std::filesystem::remove(file);
 }
 
+// OccupancyMap updates its OcTree with its own key sets (and skips nodes
+// already clamped in the update's direction); the tree must hold exactly the
+// log-odds of OctoMap's own insertPointCloud (discretized, max range) of the
+// same scans. A room without a ceiling (rays leave the bounds), scanned from
+// poses that see different sides of a pillar (range noise and grazing rays
+// flip cells free <-> occupied), each scan twice (nodes clamp).
+TEST(OccupancyMap, TreeMatchesOctomapsOwnInsertion) {
+  testing::AnalyticWorld w;
+  w.add_room(0, 0, 10, 8, 3.0);
+  w.boxes.emplace_back(Eigen::Vector3d(4.5, 3.5, 0), Eigen::Vector3d(5.5, 4.5, 2.0));
+  OccupancyMap::Config c = map_config(Eigen::AlignedBox3d(Eigen::Vector3d(-3, -3, -1), Eigen::Vector3d(14, 12, 3)));
+  OccupancyMap map(c);
+  octomap::OcTree reference(c.resolution_m);
+  reference.setProbHit(c.prob_hit);
+  reference.setProbMiss(c.prob_miss);
+  const octomap::point3d shift(0.0f, 0.0f, static_cast<float>(c.z_shift_m));
+  for (const Eigen::Vector3d& origin : {Eigen::Vector3d(2, 2, 0.75), Eigen::Vector3d(8, 6, 0.75),
+                                       Eigen::Vector3d(2, 6, 0.75), Eigen::Vector3d(8, 2, 0.75)})
+    for (int repeat = 0; repeat < 2; ++repeat) {
+      const Scan scan = testing::lidar_scan(w, origin);
+      map.insert(scan);
+      const octomap::point3d o = octomap::point3d(origin.x(), origin.y(), origin.z()) + shift;
+      octomap::Pointcloud cloud;
+      for (const auto& p : scan.points_W) cloud.push_back(octomap::point3d(p.x(), p.y(), p.z()) + shift);
+      const float beyond = static_cast<float>(c.max_range_m + 2.0 * c.resolution_m);
+      for (const auto& d : scan.no_return_dirs_W) cloud.push_back(o + octomap::point3d(d.x(), d.y(), d.z()) * beyond);
+      reference.insertPointCloud(cloud, o, c.max_range_m, false, true);
+    }
+  ASSERT_GT(reference.getNumLeafNodes(), 1000u);
+  size_t compared = 0, mismatched = 0;
+  for (auto it = reference.begin_leafs(); it != reference.end_leafs(); ++it) {
+    const octomap::OcTreeNode* node = map.tree().search(it.getKey());
+    ++compared;
+    if (node == nullptr || node->getLogOdds() != it->getLogOdds()) ++mismatched;
+  }
+  EXPECT_EQ(mismatched, 0u) << "of " << compared << " leaves";
+  EXPECT_EQ(map.tree().getNumLeafNodes(), reference.getNumLeafNodes());
+}
+
 std::vector<size_t> frontiers(const OccupancyMap& map) {
   return FullFrontierDetector().detect(map, kBounds);
 }
