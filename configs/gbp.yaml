@@ -23,3 +23,4 @@ planner:
     max_new_frontiers: 5            # [ours] per local plan
     trajectory_spacing_m: 1.5       # [ours] TARE's keypose spacing
     replan_remaining_m: 2.0         # [ours] replan before the current path ends
+    give_up_views: 3                # [ours] unmappable unknown cells stop counting (TARE's give-up)

@@ -113,6 +113,7 @@ void GbpPlanner::Config::validate() const {
   if (!(trajectory_spacing_m > 0.0))
     throw std::invalid_argument("trajectory_spacing_m: must be > 0");
   if (!(replan_remaining_m >= 0.0)) throw std::invalid_argument("replan_remaining_m: must be >= 0");
+  if (give_up_views < 0 || give_up_views > 254) throw std::invalid_argument("give_up_views: must be in [0, 254]");
 }
 
 GbpPlanner::GbpPlanner(const Config& config, const Pose2_5& start)
@@ -404,6 +405,9 @@ PlanResult GbpPlanner::plan(const Pose2_5& robot, double t_s) {
     return finish(result);
   }
   add_trajectory_vertex(*root);
+  // Viewed as a vertex in the robot's cell is: the gain of the vertices the
+  // robot stands at is what must drop once their cells are mapped.
+  if (config_.give_up_views > 0) gain_.note_view(gain_.eye_W(trav_.base_W(*root)), config_.give_up_views);
   if (following(robot, t_s)) {
     result.mode = current_mode_;  // empty path: the vehicle keeps the current one
     return finish(result);

@@ -183,6 +183,7 @@ void VolumetricGain::for_each_visible_unknown(const Eigen::Vector3d& eye_W, F&& 
     }
     ++i;
     if (s != CellState::kUnknown || seen_[n.slot] == query_) continue;
+    if (!views_.empty() && views_[cell] == kGivenUp) continue;  // does not occlude either
     const Eigen::Vector3d d = eye_cell_W + n.offset.cast<double>() * res - eye_W;
     const double dist_sq = d.squaredNorm();
     if (dist_sq > r_max_sq || dist_sq < r_min_sq) continue;
@@ -207,6 +208,16 @@ double VolumetricGain::region_volume_m3() const {
   const double r = config_.range_m, r0 = config_.min_range_m;
   return 4.0 / 3.0 * std::numbers::pi * (r * r * r - r0 * r0 * r0) *
          std::sin(config_.vertical_fov_half_deg * std::numbers::pi / 180.0);
+}
+
+void VolumetricGain::note_view(const Eigen::Vector3d& eye_W, int views) {
+  if (views < 1 || views >= kGivenUp) throw std::invalid_argument("views: must be in [1, 254]");
+  if (views_.empty()) views_.assign(map_.grid().size(), 0);
+  for_each_visible_unknown(eye_W, [&](size_t c) {
+    if (++views_[c] < views) return;
+    views_[c] = kGivenUp;
+    ++given_up_;
+  });
 }
 
 std::vector<size_t> VolumetricGain::visible_unknown(const Eigen::Vector3d& eye_W) const {

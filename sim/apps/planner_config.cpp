@@ -155,7 +155,8 @@ void read_gbp(const Section& s, planner::GbpPlanner::Config& c) {
   s.allow_only({"gain_range_m", "local_half_extent_xy_m", "local_half_extent_z_m", "max_edge_m",
                 "neighbour_radius_m", "max_vertices", "max_samples", "length_penalty_per_m",
                 "direction_penalty_per_m", "execute_length_m", "frontier_unknown_fraction", "zero_gain_m3",
-                "frontier_spacing_m", "max_new_frontiers", "trajectory_spacing_m", "replan_remaining_m"});
+                "frontier_spacing_m", "max_new_frontiers", "trajectory_spacing_m", "replan_remaining_m",
+                "give_up_views"});
   double xy = c.local_half_extent_m.x();
   s.maybe("local_half_extent_xy_m", xy);
   c.local_half_extent_m.x() = c.local_half_extent_m.y() = xy;
@@ -173,6 +174,7 @@ void read_gbp(const Section& s, planner::GbpPlanner::Config& c) {
   s.maybe("max_new_frontiers", c.max_new_frontiers);
   s.maybe("trajectory_spacing_m", c.trajectory_spacing_m);
   s.maybe("replan_remaining_m", c.replan_remaining_m);
+  s.maybe("give_up_views", c.give_up_views);
   validate_in(s, c);
 }
 

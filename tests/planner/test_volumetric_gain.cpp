@@ -161,6 +161,50 @@ TEST(VolumetricGain, ClosedRoomScannedThroughoutHasNoGain) {
   EXPECT_GT(gain.unknown_cells({-1.5, 3, 0.75}), 100u);
 }
 
+// Giving up: in a map where nothing is known, every cell of the region is
+// visible and unknown, so `views` views from one place give up exactly the
+// region's cells: a sensor there then sees no gain, and one half a range
+// away sees just the part of its region outside the first. A cell mapped
+// before its last view is not given up.
+TEST(VolumetricGain, CellsStillUnknownAfterTheirViewsStopCounting) {
+  OccupancyMap map(open_map());
+  VolumetricGain::Config c;
+  VolumetricGain gain(map, c);
+  const size_t full = gain.unknown_cells(kEye);
+  const Eigen::Vector3d near = kEye + Eigen::Vector3d(c.range_m / 2, 0, 0);
+  const size_t near_full = gain.unknown_cells(near);
+  gain.note_view(kEye, 3);
+  gain.note_view(kEye, 3);
+  EXPECT_EQ(gain.unknown_cells(kEye), full);  // two views: nothing given up yet
+  EXPECT_EQ(gain.given_up_cells(), 0u);
+  gain.note_view(kEye, 3);
+  EXPECT_EQ(gain.given_up_cells(), full);
+  EXPECT_EQ(gain.unknown_cells(kEye), 0u);
+  const size_t overlap = region_cells(map, near, c, [&](const Eigen::Vector3d& p) {
+    const Eigen::Vector3d d = p - kEye;
+    const double r = d.norm();
+    const bool in_first = r <= c.range_m && r >= c.min_range_m &&
+                          std::abs(d.z()) <= std::tan(c.vertical_fov_half_deg * kPi / 180.0) * d.head<2>().norm();
+    return !in_first;  // count only the cells inside the first region
+  });
+  EXPECT_GT(overlap, 0u);
+  EXPECT_EQ(gain.unknown_cells(near), near_full - overlap);
+
+  // Mapped in between: a scan of open ground from the sensor clears cells
+  // the views had counted; they are known now, not given up.
+  OccupancyMap scanned(open_map());
+  VolumetricGain gain2(scanned, c);
+  gain2.note_view(kEye, 2);
+  testing::AnalyticWorld ground;
+  scanned.insert(testing::lidar_scan(ground, kEye));
+  const size_t unknown_before = gain2.unknown_cells(kEye);
+  ASSERT_LT(unknown_before, full);
+  gain2.note_view(kEye, 2);
+  EXPECT_EQ(gain2.given_up_cells(), unknown_before);
+  EXPECT_EQ(gain2.unknown_cells(kEye), 0u);
+  EXPECT_THROW(gain2.note_view(kEye, 0), std::invalid_argument);
+}
+
 TEST(VolumetricGain, ValidateNamesTheField) {
   auto message = [](VolumetricGain::Config c) {
     try {

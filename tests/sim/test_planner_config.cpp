@@ -216,6 +216,7 @@ TEST_F(BaselineConfig, GbpFileIsTheDefaults) {
   EXPECT_EQ(d.max_new_frontiers, f.max_new_frontiers);
   EXPECT_EQ(d.trajectory_spacing_m, f.trajectory_spacing_m);
   EXPECT_EQ(d.replan_remaining_m, f.replan_remaining_m);
+  EXPECT_EQ(d.give_up_views, f.give_up_views);
   EXPECT_EQ(d.gain.range_m, f.gain.range_m);
 }
 

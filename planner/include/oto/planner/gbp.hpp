@@ -70,6 +70,11 @@ class GbpPlanner : public Planner {
     // Ours: the next plan is made this far before the end of the current
     // path (the vehicle keeps moving), or when the robot left it.
     double replan_remaining_m = 2.0;
+    // Ours: unknown cells the gain model sees from where the robot stands
+    // but its scans leave unknown this many cycles stop counting (see
+    // VolumetricGain::note_view; the TARE planner's give-up rule for its
+    // targets); 0: never.
+    int give_up_views = 3;
     uint64_t seed = 1;
     void validate() const;  // throws std::invalid_argument naming the field
   };

@@ -55,6 +55,19 @@ class VolumetricGain {
   // Grid indices of those cells (nearest first).
   std::vector<size_t> visible_unknown(const Eigen::Vector3d& eye_W) const;
 
+  // Giving up on cells the sensor cannot map (off unless called): counts one
+  // view of every unknown cell visible from eye_W (a planner passes the eye
+  // over the robot's cell, as it would for a vertex there, after the robot's
+  // scans from that spot); a cell still unknown after `views` views stops
+  // counting in every query. The model's rays start at the centre of the
+  // sensor's cell, up to half a cell from the real sensor, and slip past
+  // the cells of a surface the real rays hit, so they reach unknown cells
+  // behind it that no scan from there maps (GBP on the garage, seed 1: a
+  // vertex beside the robot kept 2 m³ of such gain for 4000 s, in `local`
+  // mode all along; from the real eye the same spot saw almost none).
+  void note_view(const Eigen::Vector3d& eye_W, int views);
+  size_t given_up_cells() const { return given_up_; }
+
  private:
   // A trie node: a cell one DDA step beyond its parent on some ray.
   struct Node {
@@ -74,6 +87,9 @@ class VolumetricGain {
   mutable std::vector<uint32_t> seen_;  // per distinct offset: query stamp of its last count
   mutable uint32_t query_ = 0;
   Eigen::Matrix<int64_t, 3, 1> reach_;  // largest |offset| per axis
+  static constexpr uint8_t kGivenUp = 255;
+  std::vector<uint8_t> views_;  // per grid cell: views while unknown, or kGivenUp; empty until note_view
+  size_t given_up_ = 0;
 };
 
 }  // namespace oto::planner
