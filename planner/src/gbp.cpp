@@ -405,8 +405,8 @@ PlanResult GbpPlanner::plan(const Pose2_5& robot, double t_s) {
     return finish(result);
   }
   add_trajectory_vertex(*root);
-  // Viewed as a vertex in the robot's cell is: the gain of the vertices the
-  // robot stands at is what must drop once their cells are mapped.
+  // Seen from the eye over the robot's cell, as the gain of a vertex there
+  // is (from the real eye the model sees the cells the scans do map).
   if (config_.give_up_views > 0) gain_.note_view(gain_.eye_W(trav_.base_W(*root)), config_.give_up_views);
   if (following(robot, t_s)) {
     result.mode = current_mode_;  // empty path: the vehicle keeps the current one
