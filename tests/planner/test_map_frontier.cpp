@@ -78,8 +78,8 @@ TEST(OccupancyMap, SavesAnOctomapFile) {
 // already clamped in the update's direction); the tree must hold exactly the
 // log-odds of OctoMap's own insertPointCloud (discretized, max range) of the
 // same scans. A room without a ceiling (rays leave the bounds), scanned from
-// poses that see different sides of a pillar (range noise and grazing rays
-// flip cells free <-> occupied), each scan twice (nodes clamp).
+// poses that see different sides of a pillar (grazing rays flip cells
+// free <-> occupied), each scan twice (nodes clamp).
 TEST(OccupancyMap, TreeMatchesOctomapsOwnInsertion) {
   testing::AnalyticWorld w;
   w.add_room(0, 0, 10, 8, 3.0);

@@ -28,18 +28,20 @@ OccupancyMap::Config open_map(double max_range_m = 15.0) {
 // Cells of the map whose centre is inside the sensor region (brute force
 // over the whole grid, by the region's definition), optionally skipping
 // those for which `hidden` is true.
+// Whether p lies in the region seen from eye (range and vertical FoV).
+bool in_region(const Eigen::Vector3d& p, const Eigen::Vector3d& eye, const VolumetricGain::Config& c) {
+  const Eigen::Vector3d d = p - eye;
+  const double r = d.norm();
+  return r <= c.range_m && r >= c.min_range_m &&
+         std::abs(d.z()) <= std::tan(c.vertical_fov_half_deg * kPi / 180.0) * d.head<2>().norm();
+}
+
 template <class Hidden>
 size_t region_cells(const OccupancyMap& map, const Eigen::Vector3d& eye,
                     const VolumetricGain::Config& c, Hidden hidden) {
-  const double tan_fov = std::tan(c.vertical_fov_half_deg * kPi / 180.0);
   size_t n = 0;
-  for (size_t i = 0; i < map.grid().size(); ++i) {
-    const Eigen::Vector3d d = map.center_W(i) - eye;
-    const double r = d.norm();
-    if (r > c.range_m || r < c.min_range_m || std::abs(d.z()) > tan_fov * d.head<2>().norm())
-      continue;
-    if (!hidden(map.center_W(i))) ++n;
-  }
+  for (size_t i = 0; i < map.grid().size(); ++i)
+    if (in_region(map.center_W(i), eye, c) && !hidden(map.center_W(i))) ++n;
   return n;
 }
 
@@ -180,13 +182,9 @@ TEST(VolumetricGain, CellsStillUnknownAfterTheirViewsStopCounting) {
   gain.note_view(kEye, 3);
   EXPECT_EQ(gain.given_up_cells(), full);
   EXPECT_EQ(gain.unknown_cells(kEye), 0u);
-  const size_t overlap = region_cells(map, near, c, [&](const Eigen::Vector3d& p) {
-    const Eigen::Vector3d d = p - kEye;
-    const double r = d.norm();
-    const bool in_first = r <= c.range_m && r >= c.min_range_m &&
-                          std::abs(d.z()) <= std::tan(c.vertical_fov_half_deg * kPi / 180.0) * d.head<2>().norm();
-    return !in_first;  // count only the cells inside the first region
-  });
+  // Count only the cells inside the first region.
+  const size_t overlap =
+      region_cells(map, near, c, [&](const Eigen::Vector3d& p) { return !in_region(p, kEye, c); });
   EXPECT_GT(overlap, 0u);
   EXPECT_EQ(gain.unknown_cells(near), near_full - overlap);
 
