@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace oto::planner {
@@ -17,16 +18,14 @@ struct OccupancyMap::InsertScratch {
   octomap::KeyRay ray;
   std::vector<uint32_t> stamp;
   uint32_t generation = 0;
-  // Not scratch: per dense cell, kFree if its node's log-odds is at the lower
-  // clamping bound, kOccupied if at the upper, else 0 (mirrors the tree,
-  // which only update_tree writes).
-  std::vector<uint8_t> clamped;
   std::vector<octomap::point3d> endpoints;
   std::vector<octomap::OcTreeKey> free, occupied;
   std::vector<octomap::OcTreeKey> outside_endpoints, outside_free, outside_occupied;
 };
 
 namespace {
+
+constexpr float kNoNode = std::numeric_limits<float>::quiet_NaN();
 
 bool key_less(const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
   if (a[0] != b[0]) return a[0] < b[0];
@@ -75,18 +74,17 @@ const std::vector<size_t>& OccupancyMap::insert_from_vehicle(const Scan& scan, d
 OccupancyMap::OccupancyMap(const Config& config)
     : config_(config), shift_M_W_(0.0, 0.0, config.z_shift_m) {
   config_.validate();
-  tree_ = std::make_unique<octomap::OcTree>(config_.resolution_m);
-  tree_->setProbHit(config_.prob_hit);
-  tree_->setProbMiss(config_.prob_miss);
-  tree_->enableChangeDetection(true);
+  keys_ = std::make_unique<octomap::OcTree>(config_.resolution_m);
+  keys_->setProbHit(config_.prob_hit);
+  keys_->setProbMiss(config_.prob_miss);
   grid_ = VoxelGrid(Eigen::AlignedBox3d(config_.bounds_W.min() + shift_M_W_, config_.bounds_W.max() + shift_M_W_),
                     config_.resolution_m);
   cells_.assign(grid_.size(), static_cast<uint8_t>(CellState::kUnknown));
   hit_.assign(grid_.size(), 0);
   hit_offset_.assign(grid_.size(), {128, 128, 128});
+  log_odds_.assign(grid_.size(), kNoNode);
   scratch_ = std::make_unique<InsertScratch>();
   scratch_->stamp.assign(grid_.size(), 0);
-  scratch_->clamped.assign(grid_.size(), 0);
 }
 
 Eigen::Vector3d OccupancyMap::surface_W(size_t index) const {
@@ -134,7 +132,7 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
     cloud.push_back(p.x(), p.y(), p.z());
   }
   const octomap::point3d origin(o.x(), o.y(), o.z());
-  update_tree(cloud, origin);
+  fuse(cloud, origin);
 
   // Mirror the changes into the dense grid; report only real state changes
   // (OctoMap also reports occupancy updates that did not cross the threshold).
@@ -162,20 +160,44 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
     if (cells_[*idx] == static_cast<uint8_t>(CellState::kOccupied)) surface_changed_.push_back(*idx);
     set(*idx, CellState::kOccupied);
   }
-  for (auto it = tree_->changedKeysBegin(); it != tree_->changedKeysEnd(); ++it) {
-    const octomap::point3d c = tree_->keyToCoord(it->first);
+  // Every changed key has a node (nodes are never deleted).
+  const float occupied_log_odds = keys_->getOccupancyThresLog();
+  for (const auto& [key, is_new] : changed_keys_) {
+    const octomap::point3d c = keys_->keyToCoord(key);
     const auto idx = grid_.index(Eigen::Vector3f(c.x(), c.y(), c.z()));
     if (!idx || hit_[*idx]) continue;
-    const octomap::OcTreeNode* node = tree_->search(it->first);
-    set(*idx, node == nullptr                 ? CellState::kUnknown
-              : tree_->isNodeOccupied(node) ? CellState::kOccupied
-                                            : CellState::kFree);
+    set(*idx, log_odds_[*idx] >= occupied_log_odds ? CellState::kOccupied : CellState::kFree);
   }
-  tree_->resetChangeDetection();
+  changed_keys_.clear();
   return changed_;
 }
 
-// Equivalent to tree_->insertPointCloud(cloud, origin, max_range_m,
+void OccupancyMap::update_leaf(const octomap::OcTreeKey& key, float& log_odds, bool hit) {
+  const float update = hit ? keys_->getProbHitLog() : keys_->getProbMissLog();
+  const float clamp_min = keys_->getClampingThresMinLog(), clamp_max = keys_->getClampingThresMaxLog();
+  const float occupied = keys_->getOccupancyThresLog();
+  const bool is_new = std::isnan(log_odds);
+  // updateNode's early abort: a leaf at the clamping bound in the update's direction.
+  if (!is_new && ((update >= 0 && log_odds >= clamp_max) || (update <= 0 && log_odds <= clamp_min))) return;
+  const bool occupied_before = !is_new && log_odds >= occupied;
+  float v = (is_new ? 0.0f : log_odds) + update;  // a new OcTreeNode starts at log-odds 0
+  if (v < clamp_min)
+    v = clamp_min;
+  else if (v > clamp_max)
+    v = clamp_max;
+  log_odds = v;
+  if (is_new) {
+    changed_keys_.insert({key, true});
+  } else if (occupied_before != (v >= occupied)) {
+    const auto it = changed_keys_.find(key);
+    if (it == changed_keys_.end())
+      changed_keys_.insert({key, false});
+    else if (!it->second)
+      changed_keys_.erase(it);
+  }
+}
+
+// Equivalent to keys_->insertPointCloud(cloud, origin, max_range_m,
 // lazy_eval=false, discretize=true) of OctoMap 1.9 (no bounding box set):
 // the endpoints are de-duplicated by key and replaced by their voxel centres;
 // a centre within max range adds its ray's keys to the free set and its own
@@ -185,14 +207,14 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
 // sets are kept as flags over the dense grid instead of hash sets. Each key
 // is updated once and the two sets are disjoint, so the resulting tree and
 // set of changed keys do not depend on the order of the updates.
-void OccupancyMap::update_tree(const octomap::Pointcloud& cloud, const octomap::point3d& origin) {
+void OccupancyMap::fuse(const octomap::Pointcloud& cloud, const octomap::point3d& origin) {
   InsertScratch& s = *scratch_;
   if (++s.generation >= (1u << 29)) {
     std::fill(s.stamp.begin(), s.stamp.end(), 0);
     s.generation = 1;
   }
   const uint32_t tag = s.generation << 3;
-  const octomap::key_type key_zero = tree_->coordToKey(0.0);
+  const octomap::key_type key_zero = keys_->coordToKey(0.0);
   const Eigen::Matrix<int64_t, 3, 1> first = grid_.first();
   const Eigen::Matrix<int64_t, 3, 1> dims = grid_.dims();
   // Dense index of a key, or -1 outside the grid.
@@ -224,15 +246,15 @@ void OccupancyMap::update_tree(const octomap::Pointcloud& cloud, const octomap::
   s.endpoints.clear();
   s.outside_endpoints.clear();
   for (size_t i = 0; i < cloud.size(); ++i) {
-    const octomap::OcTreeKey k = tree_->coordToKey(cloud[i]);
+    const octomap::OcTreeKey k = keys_->coordToKey(cloud[i]);
     const int64_t d = dense(k);
     if (d < 0)
       s.outside_endpoints.push_back(k);
     else if (mark(d, InsertScratch::kEndpoint))
-      s.endpoints.push_back(tree_->keyToCoord(k));
+      s.endpoints.push_back(keys_->keyToCoord(k));
   }
   sort_unique(s.outside_endpoints);
-  for (const auto& k : s.outside_endpoints) s.endpoints.push_back(tree_->keyToCoord(k));
+  for (const auto& k : s.outside_endpoints) s.endpoints.push_back(keys_->keyToCoord(k));
 
   // Ray casting into the free and occupied sets.
   const double maxrange = config_.max_range_m;
@@ -242,40 +264,33 @@ void OccupancyMap::update_tree(const octomap::Pointcloud& cloud, const octomap::
   s.outside_occupied.clear();
   for (const octomap::point3d& p : s.endpoints) {
     if (maxrange < 0.0 || (p - origin).norm() <= maxrange) {
-      if (tree_->computeRayKeys(origin, p, s.ray))
+      if (keys_->computeRayKeys(origin, p, s.ray))
         for (const auto& k : s.ray) add(k, InsertScratch::kFree, s.free, s.outside_free);
       octomap::OcTreeKey key;
-      if (tree_->coordToKeyChecked(p, key)) add(key, InsertScratch::kOccupied, s.occupied, s.outside_occupied);
+      if (keys_->coordToKeyChecked(p, key)) add(key, InsertScratch::kOccupied, s.occupied, s.outside_occupied);
     } else {
       const octomap::point3d direction = (p - origin).normalized();
       const octomap::point3d end = origin + direction * static_cast<float>(maxrange);
-      if (tree_->computeRayKeys(origin, end, s.ray))
+      if (keys_->computeRayKeys(origin, end, s.ray))
         for (const auto& k : s.ray) add(k, InsertScratch::kFree, s.free, s.outside_free);
     }
   }
   sort_unique(s.outside_free);
   sort_unique(s.outside_occupied);
 
-  // Occupied wins over free; free updates first, as OctoMap does. A node
-  // already clamped in the update's direction is left as it is by
-  // updateNode (its early abort, after a search from the root): skipping
-  // the call gives the same tree and the same changed keys.
-  const float clamp_min = tree_->getClampingThresMinLog(), clamp_max = tree_->getClampingThresMaxLog();
-  auto update = [&](const octomap::OcTreeKey& k, size_t i, bool hit) {
-    const uint8_t direction = hit ? InsertScratch::kOccupied : InsertScratch::kFree;
-    if (s.clamped[i] == direction) return;
-    const float v = tree_->updateNode(k, hit, false)->getLogOdds();
-    s.clamped[i] = v <= clamp_min ? InsertScratch::kFree : v >= clamp_max ? InsertScratch::kOccupied : 0;
+  // Occupied wins over free; free updates first, as OctoMap does.
+  auto outside = [&](const octomap::OcTreeKey& k) -> float& {
+    return outside_log_odds_.try_emplace(k, kNoNode).first->second;
   };
   for (const auto& k : s.free) {
     const auto i = static_cast<size_t>(dense(k));
-    if (!(s.stamp[i] & InsertScratch::kOccupied)) update(k, i, false);
+    if (!(s.stamp[i] & InsertScratch::kOccupied)) update_leaf(k, log_odds_[i], false);
   }
   for (const auto& k : s.outside_free)
     if (!std::binary_search(s.outside_occupied.begin(), s.outside_occupied.end(), k, key_less))
-      tree_->updateNode(k, false, false);
-  for (const auto& k : s.occupied) update(k, static_cast<size_t>(dense(k)), true);
-  for (const auto& k : s.outside_occupied) tree_->updateNode(k, true, false);
+      update_leaf(k, outside(k), false);
+  for (const auto& k : s.occupied) update_leaf(k, log_odds_[static_cast<size_t>(dense(k))], true);
+  for (const auto& k : s.outside_occupied) update_leaf(k, outside(k), true);
 }
 
 CellState OccupancyMap::state(const Eigen::Vector3d& p_W) const {
@@ -283,8 +298,27 @@ CellState OccupancyMap::state(const Eigen::Vector3d& p_W) const {
   return idx ? static_cast<CellState>(cells_[*idx]) : CellState::kUnknown;
 }
 
+std::unique_ptr<octomap::OcTree> OccupancyMap::to_octree() const {
+  auto tree = std::make_unique<octomap::OcTree>(config_.resolution_m);
+  tree->setProbHit(config_.prob_hit);
+  tree->setProbMiss(config_.prob_miss);
+  // Setting leaves without lazy evaluation prunes as OctoMap's insertion
+  // does: a node goes as soon as its eight children are equal leaves.
+  const octomap::key_type key_zero = keys_->coordToKey(0.0);
+  const Eigen::Matrix<int64_t, 3, 1> first = grid_.first();
+  for (size_t i = 0; i < log_odds_.size(); ++i) {
+    if (std::isnan(log_odds_[i])) continue;
+    const auto local = grid_.local(i);
+    octomap::OcTreeKey key;
+    for (int a = 0; a < 3; ++a) key[a] = static_cast<octomap::key_type>(local[a] + first[a] + key_zero);
+    tree->setNodeValue(key, log_odds_[i], false);
+  }
+  for (const auto& [key, v] : outside_log_odds_) tree->setNodeValue(key, v, false);
+  return tree;
+}
+
 void OccupancyMap::save(const std::string& path) const {
-  if (!tree_->writeBinaryConst(path)) throw std::runtime_error(path + ": cannot write OctoMap file");
+  if (!to_octree()->writeBinaryConst(path)) throw std::runtime_error(path + ": cannot write OctoMap file");
 }
 
 }  // namespace oto::planner

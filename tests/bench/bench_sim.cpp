@@ -1,6 +1,7 @@
 // Simulator speed: ray casting throughput on a world mesh, the real-time
-// factor of a scripted drive (simulator alone, no planner mapping), and the
-// planner map's insertion of the scans along that drive.
+// factor of a scripted drive (simulator alone, no planner mapping), the
+// planner map's insertion of the scans along that drive, and line of sight
+// through the map they build.
 //   build/bin/bench_sim [--benchmark_filter=...]   (worlds/maze.yaml by default;
 //   set OTO_BENCH_WORLD to another world YAML)
 
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "oto/planner/line_of_sight.hpp"
 #include "oto/planner/occupancy_map.hpp"
 #include "oto/sim/route_driver.hpp"
 #include "oto/sim/scenario.hpp"
@@ -88,14 +90,11 @@ void BM_ScriptedDrive(benchmark::State& state) {
 BENCHMARK(BM_ScriptedDrive)->Unit(benchmark::kSecond)->Iterations(2);
 
 // Scans every 0.4 m along the world's scripted route (2 m/s at 5 Hz), the
-// sensor 0.75 m above the route, facing along it; each iteration inserts
-// them into a fresh map, as a planner does (footprint first, then the scan).
-void BM_MapInsertAlongRoute(benchmark::State& state) {
-  Scenario& s = scenario();
+// sensor 0.75 m above the route, facing along it.
+std::vector<Scan> route_scans(Scenario& s, size_t n) {
   const Path route = load_route_csv(s.spec().route_path);
   std::vector<Scan> scans;
   std::mt19937_64 rng(1);
-  const auto n = static_cast<size_t>(state.range(0));
   for (size_t k = 1; k < route.waypoints_W.size() && scans.size() < n; ++k) {
     const Eigen::Vector3d a = route.waypoints_W[k - 1], b = route.waypoints_W[k];
     const double yaw = std::atan2(b.y() - a.y(), b.x() - a.x());
@@ -104,9 +103,21 @@ void BM_MapInsertAlongRoute(benchmark::State& state) {
       scans.push_back(s.lidar().scan(s.caster(), p, yaw, 0.2 * static_cast<double>(scans.size()), rng));
     }
   }
+  return scans;
+}
+
+planner::OccupancyMap::Config map_config(Scenario& s) {
   planner::OccupancyMap::Config config;
   config.bounds_W = s.spec().bounds_W;
-  config = planner::OccupancyMap::for_start(config, s.start().position_W.z());
+  return planner::OccupancyMap::for_start(config, s.start().position_W.z());
+}
+
+// Each iteration inserts the route's scans into a fresh map, as a planner
+// does (footprint first, then the scan).
+void BM_MapInsertAlongRoute(benchmark::State& state) {
+  Scenario& s = scenario();
+  const std::vector<Scan> scans = route_scans(s, static_cast<size_t>(state.range(0)));
+  const planner::OccupancyMap::Config config = map_config(s);
   for (auto _ : state) {
     planner::OccupancyMap map(config);
     for (const Scan& scan : scans) map.insert_from_vehicle(scan, 0.75, 0.3, 1.0);
@@ -116,6 +127,32 @@ void BM_MapInsertAlongRoute(benchmark::State& state) {
                                                      benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MapInsertAlongRoute)->Arg(300)->Unit(benchmark::kSecond)->Iterations(3);
+
+// Line of sight through the map of the route's scans, from each scan's
+// origin to points 1-12 m away in random directions within +-15 degrees of
+// horizontal: the queries viewpoint visibility makes every plan cycle.
+void BM_LineOfSight(benchmark::State& state) {
+  Scenario& s = scenario();
+  const std::vector<Scan> scans = route_scans(s, 300);
+  planner::OccupancyMap map(map_config(s));
+  for (const Scan& scan : scans) map.insert_from_vehicle(scan, 0.75, 0.3, 1.0);
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> queries;
+  for (int q = 0; q < 100000; ++q) {
+    const Eigen::Vector3d& eye = scans[static_cast<size_t>(q) % scans.size()].origin_W;
+    const double yaw = 2.0 * M_PI * unit(rng), pitch = (unit(rng) - 0.5) * M_PI / 6.0, r = 1.0 + 11.0 * unit(rng);
+    const Eigen::Vector3d dir(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+    queries.emplace_back(eye, eye + r * dir);
+  }
+  size_t visible = 0;
+  for (auto _ : state)
+    for (const auto& [a, b] : queries) visible += planner::line_of_sight(map, a, b) ? 1 : 0;
+  state.counters["queries_per_s"] = benchmark::Counter(static_cast<double>(queries.size() * state.iterations()),
+                                                       benchmark::Counter::kIsRate);
+  state.counters["visible_fraction"] = static_cast<double>(visible) / static_cast<double>(queries.size() * state.iterations());
+}
+BENCHMARK(BM_LineOfSight)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace oto::sim

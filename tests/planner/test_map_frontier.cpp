@@ -70,14 +70,14 @@ TEST(OccupancyMap, SavesAnOctomapFile) {
   octomap::OcTree back(0.1);
   ASSERT_TRUE(back.readBinary(file.string()));
   EXPECT_DOUBLE_EQ(back.getResolution(), 0.3);
-  EXPECT_EQ(back.getNumLeafNodes(), map.tree().getNumLeafNodes());
+  EXPECT_EQ(back.getNumLeafNodes(), map.to_octree()->getNumLeafNodes());
   std::filesystem::remove(file);
 }
 
-// OccupancyMap updates its OcTree with its own key sets (and skips nodes
-// already clamped in the update's direction); the tree must hold exactly the
-// log-odds of OctoMap's own insertPointCloud (discretized, max range) of the
-// same scans. A room without a ceiling (rays leave the bounds), scanned from
+// OccupancyMap fuses scans into flat log-odds storage with its own key sets
+// and OctoMap's update rules; the tree it exports must hold exactly the
+// log-odds, and be pruned exactly like, OctoMap's own insertPointCloud
+// (discretized, max range) of the same scans. A room without a ceiling (rays leave the bounds), scanned from
 // poses that see different sides of a pillar (grazing rays flip cells
 // free <-> occupied), each scan twice (nodes clamp).
 TEST(OccupancyMap, TreeMatchesOctomapsOwnInsertion) {
@@ -103,14 +103,15 @@ TEST(OccupancyMap, TreeMatchesOctomapsOwnInsertion) {
       reference.insertPointCloud(cloud, o, c.max_range_m, false, true);
     }
   ASSERT_GT(reference.getNumLeafNodes(), 1000u);
+  const auto tree = map.to_octree();
   size_t compared = 0, mismatched = 0;
   for (auto it = reference.begin_leafs(); it != reference.end_leafs(); ++it) {
-    const octomap::OcTreeNode* node = map.tree().search(it.getKey());
+    const octomap::OcTreeNode* node = tree->search(it.getKey());
     ++compared;
     if (node == nullptr || node->getLogOdds() != it->getLogOdds()) ++mismatched;
   }
   EXPECT_EQ(mismatched, 0u) << "of " << compared << " leaves";
-  EXPECT_EQ(map.tree().getNumLeafNodes(), reference.getNumLeafNodes());
+  EXPECT_EQ(tree->getNumLeafNodes(), reference.getNumLeafNodes());
 }
 
 std::vector<size_t> frontiers(const OccupancyMap& map) {

@@ -1,8 +1,13 @@
 #pragma once
-// The robot's own occupancy map, built from scans only: an OctoMap for the
-// probabilistic fusion (and .bt export), mirrored into a dense grid over the
-// exploration bounds for fast queries. Each insertion reports the cells that
-// changed state, which is what selective frontier updating feeds on.
+// The robot's own occupancy map, built from scans only. Scans are fused with
+// OctoMap's rules (its key sets, log-odds updates, clamping and change
+// detection, bit for bit) into flat log-odds storage: an array over the
+// exploration bounds, a hash map for the cells outside them. Reading and
+// updating a leaf is then one array access instead of a walk down the
+// octree, which was a third of a garage run. The cell states are mirrored
+// into a dense grid for fast queries; to_octree() rebuilds the OcTree for
+// .bt export. Each insertion reports the cells that changed state, which is
+// what selective frontier updating feeds on.
 //
 // In the dense grid a cell that ever held a return stays occupied ("sticky
 // hits"): the worlds are static and returns are accurate to centimetres,
@@ -15,10 +20,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "oto/types/scan.hpp"
 #include "oto/types/voxel_grid.hpp"
+
+#include <octomap/OcTreeKey.h>
 
 namespace octomath {
 class Vector3;
@@ -107,13 +115,25 @@ class OccupancyMap {
   // matters for clearance in doorways as wide as four cells.
   Eigen::Vector3d surface_W(size_t index) const;
   size_t num_known_cells() const { return known_; }
-  // Writes the OctoMap as a binary (.bt) file; throws std::runtime_error on failure.
+  // The fused log-odds as an OctoMap OcTree (pruned, as OctoMap's own
+  // insertion leaves it).
+  std::unique_ptr<octomap::OcTree> to_octree() const;
+  // Writes to_octree() as a binary (.bt) file; throws std::runtime_error on failure.
   void save(const std::string& path) const;
-  const octomap::OcTree& tree() const { return *tree_; }
 
  private:
   Config config_;
-  std::unique_ptr<octomap::OcTree> tree_;
+  // A tree that never holds a node: OctoMap's key arithmetic, ray keys and
+  // log-odds parameters.
+  std::unique_ptr<octomap::OcTree> keys_;
+  // Log-odds per dense cell, NaN where OctoMap would have no node; cells
+  // outside the bounds (rays leaving them) in a hash map.
+  std::vector<float> log_odds_;
+  std::unordered_map<octomap::OcTreeKey, float, octomap::OcTreeKey::KeyHash> outside_log_odds_;
+  // OctoMap's change detection, with its container and sequence of
+  // operations: the order in which insert() reports changes is the order
+  // this map iterates in, as it was when the fusion ran in an OcTree.
+  octomap::KeyBoolMap changed_keys_;
   Eigen::Vector3d shift_M_W_;  // p_M = p_W + shift_M_W_
   VoxelGrid grid_;
   std::vector<uint8_t> cells_;  // CellState per grid cell
@@ -127,9 +147,12 @@ class OccupancyMap {
   // Reused buffers of update_tree (the key sets of one scan).
   struct InsertScratch;
   std::unique_ptr<InsertScratch> scratch_;
-  // Fuses one discretized point cloud into tree_ with the same free and
-  // occupied key sets as OcTree::insertPointCloud(..., discretize=true).
-  void update_tree(const octomap::Pointcloud& cloud, const octomap::point3d& origin);
+  // Fuses one discretized point cloud with the same free and occupied key
+  // sets and updates as OcTree::insertPointCloud(..., discretize=true).
+  void fuse(const octomap::Pointcloud& cloud, const octomap::point3d& origin);
+  // OcTree::updateNode(key, hit, lazy_eval=false) on the leaf whose log-odds
+  // is `log_odds` (NaN: no node yet), change detection included.
+  void update_leaf(const octomap::OcTreeKey& key, float& log_odds, bool hit);
 };
 
 }  // namespace oto::planner
