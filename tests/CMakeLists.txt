@@ -32,6 +32,7 @@ oto_planner_test(test_volumetric_gain planner/test_volumetric_gain.cpp)
 oto_planner_test(test_nbvp planner/test_nbvp.cpp)
 oto_planner_test(test_gbp planner/test_gbp.cpp)
 oto_planner_test(test_ground_path planner/test_ground_path.cpp)
+oto_planner_test(test_cell_map planner/test_cell_map.cpp)
 
 oto_test(test_raycaster sim/test_raycaster.cpp)
 oto_test(test_lidar sim/test_lidar.cpp)

@@ -87,42 +87,36 @@ std::optional<GridPath> astar(const TraversabilityMap& trav, size_t start, size_
 }
 
 DistanceField::DistanceField(const TraversabilityMap& trav, size_t source, double max_distance_m)
-    : map_(trav.map()), source_(source) {
+    : map_(trav.map()), source_(source), reached_(4096) {
   if (!trav.is_traversable(source)) return;
-  dist_.reserve(4096);
-  parent_.reserve(4096);
-  dist_[source] = 0.0;
-  parent_[source] = source;
+  reached_.try_emplace(source).first = {0.0, source};
   Heap open;
   open.push({0.0, 0.0, source});
   while (!open.empty()) {
     const Open cur = open.top();
     open.pop();
-    if (cur.g > dist_[cur.cell]) continue;
+    if (cur.g > reached_.find(cur.cell)->distance_m) continue;
     trav.for_each_neighbour(cur.cell, [&](size_t n, double step_m) {
       const double ng = cur.g + trav.step_cost(cur.cell, n, step_m);
       if (ng > max_distance_m) return;
-      auto [it, inserted] = dist_.try_emplace(n, ng);
-      if (!inserted) {
-        if (it->second <= ng) return;
-        it->second = ng;
-      }
-      parent_[n] = cur.cell;
+      auto [r, inserted] = reached_.try_emplace(n);
+      if (!inserted && r.distance_m <= ng) return;
+      r = {ng, cur.cell};
       open.push({ng, ng, n});
     });
   }
 }
 
 std::optional<double> DistanceField::distance_m(size_t cell) const {
-  const auto it = dist_.find(cell);
-  if (it == dist_.end()) return std::nullopt;
-  return it->second;
+  const Reached* r = reached_.find(cell);
+  if (r == nullptr) return std::nullopt;
+  return r->distance_m;
 }
 
 std::vector<size_t> DistanceField::reached_by_distance() const {
   std::vector<std::pair<double, size_t>> by;
-  by.reserve(dist_.size());
-  for (const auto& [cell, d] : dist_) by.emplace_back(d, cell);
+  by.reserve(reached_.size());
+  reached_.for_each([&](size_t cell, const Reached& r) { by.emplace_back(r.distance_m, cell); });
   std::sort(by.begin(), by.end());
   std::vector<size_t> out;
   out.reserve(by.size());
@@ -133,7 +127,7 @@ std::vector<size_t> DistanceField::reached_by_distance() const {
 std::optional<GridPath> DistanceField::path_to(size_t cell) const {
   const auto d = distance_m(cell);
   if (!d) return std::nullopt;
-  return unwind(map_, [&](size_t c) { return parent_.at(c); }, source_, cell, *d);
+  return unwind(map_, [&](size_t c) { return reached_.find(c)->parent; }, source_, cell, *d);
 }
 
 }  // namespace oto::planner

@@ -6,9 +6,9 @@
 
 #include <cstdint>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
+#include "oto/planner/cell_map.hpp"
 #include "oto/planner/traversability.hpp"
 
 namespace oto::planner {
@@ -54,7 +54,7 @@ class DistanceField {
   std::optional<double> distance_m(size_t cell) const;
   // Path from the source to a reached cell.
   std::optional<GridPath> path_to(size_t cell) const;
-  size_t num_reached() const { return dist_.size(); }
+  size_t num_reached() const { return reached_.size(); }
   // Reached cells by distance (ties by index): deterministic whatever the hashing.
   std::vector<size_t> reached_by_distance() const;
   size_t source() const { return source_; }
@@ -62,8 +62,11 @@ class DistanceField {
  private:
   const OccupancyMap& map_;
   size_t source_;
-  std::unordered_map<size_t, double> dist_;
-  std::unordered_map<size_t, size_t> parent_;
+  struct Reached {
+    double distance_m;
+    size_t parent;
+  };
+  CellMap<Reached> reached_;
 };
 
 }  // namespace oto::planner
