@@ -27,14 +27,17 @@ namespace {
 
 constexpr float kNoNode = std::numeric_limits<float>::quiet_NaN();
 
-bool key_less(const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) {
-  if (a[0] != b[0]) return a[0] < b[0];
-  if (a[1] != b[1]) return a[1] < b[1];
-  return a[2] < b[2];
-}
+// Lexicographic order of keys, as one comparison of packed 48-bit integers
+// (a function object, so that std::sort inlines it).
+struct KeyLess {
+  static uint64_t packed(const octomap::OcTreeKey& k) {
+    return (uint64_t{k[0]} << 32) | (uint64_t{k[1]} << 16) | uint64_t{k[2]};
+  }
+  bool operator()(const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) const { return packed(a) < packed(b); }
+};
 
 void sort_unique(std::vector<octomap::OcTreeKey>& keys) {
-  std::sort(keys.begin(), keys.end(), key_less);
+  std::sort(keys.begin(), keys.end(), KeyLess{});
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
 }
 
@@ -287,7 +290,7 @@ void OccupancyMap::fuse(const octomap::Pointcloud& cloud, const octomap::point3d
     if (!(s.stamp[i] & InsertScratch::kOccupied)) update_leaf(k, log_odds_[i], false);
   }
   for (const auto& k : s.outside_free)
-    if (!std::binary_search(s.outside_occupied.begin(), s.outside_occupied.end(), k, key_less))
+    if (!std::binary_search(s.outside_occupied.begin(), s.outside_occupied.end(), k, KeyLess{}))
       update_leaf(k, outside(k), false);
   for (const auto& k : s.occupied) update_leaf(k, log_odds_[static_cast<size_t>(dense(k))], true);
   for (const auto& k : s.outside_occupied) update_leaf(k, outside(k), true);
