@@ -15,7 +15,6 @@ namespace oto::planner {
 // leaving the exploration bounds) go to sorted, de-duplicated vectors.
 struct OccupancyMap::InsertScratch {
   static constexpr uint32_t kEndpoint = 1, kFree = 2, kOccupied = 4;
-  octomap::KeyRay ray;
   std::vector<uint32_t> stamp;
   uint32_t generation = 0;
   std::vector<octomap::point3d> endpoints;
@@ -35,6 +34,46 @@ struct KeyLess {
   }
   bool operator()(const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) const { return packed(a) < packed(b); }
 };
+
+// The keys OcTreeBaseImpl::computeRayKeys(origin, end, ray) of OctoMap 1.9
+// puts in `ray`, handed to f in the same order without the KeyRay: the cells
+// the segment crosses from origin's up to the one before end's (none if
+// both share a cell), by the same 3D DDA with the same float and double
+// arithmetic. False, with no key, if an end is outside the tree's key range.
+template <class F>
+bool for_each_ray_key(const octomap::OcTree& tree, const octomap::point3d& origin, const octomap::point3d& end,
+                      F&& f) {
+  octomap::OcTreeKey key, key_end;
+  if (!tree.coordToKeyChecked(origin, key) || !tree.coordToKeyChecked(end, key_end)) return false;
+  if (key == key_end) return true;
+  f(key);
+  octomap::point3d direction = end - origin;
+  const auto length = static_cast<float>(direction.norm());
+  direction /= length;
+  const double res = tree.getResolution();
+  int step[3];
+  double t_max[3], t_delta[3];
+  for (int i = 0; i < 3; ++i) {
+    step[i] = direction(i) > 0.0 ? 1 : (direction(i) < 0.0 ? -1 : 0);
+    if (step[i] == 0) {
+      t_max[i] = t_delta[i] = std::numeric_limits<double>::max();
+      continue;
+    }
+    double border = tree.keyToCoord(key[i]);  // voxel centre, then its face in the step direction
+    border += static_cast<float>(step[i] * res * 0.5);
+    t_max[i] = (border - origin(i)) / direction(i);
+    t_delta[i] = res / std::fabs(direction(i));
+  }
+  for (;;) {
+    const int dim = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    key[dim] = static_cast<octomap::key_type>(key[dim] + step[dim]);
+    t_max[dim] += t_delta[dim];
+    if (key == key_end) return true;
+    // Past the segment's length without reaching end's cell (rounding).
+    if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length) return true;
+    f(key);
+  }
+}
 
 void sort_unique(std::vector<octomap::OcTreeKey>& keys) {
   std::sort(keys.begin(), keys.end(), KeyLess{});
@@ -243,7 +282,8 @@ void OccupancyMap::fuse(const octomap::Pointcloud& cloud, const octomap::point3d
       outside.push_back(k);
     else if (mark(i, flag))
       inside.push_back(k);
-  };
+  };  auto add_free = [&](const octomap::OcTreeKey& k) { add(k, InsertScratch::kFree, s.free, s.outside_free); };
+
 
   // Discretize: one endpoint per key, at the key's voxel centre.
   s.endpoints.clear();
@@ -267,15 +307,13 @@ void OccupancyMap::fuse(const octomap::Pointcloud& cloud, const octomap::point3d
   s.outside_occupied.clear();
   for (const octomap::point3d& p : s.endpoints) {
     if (maxrange < 0.0 || (p - origin).norm() <= maxrange) {
-      if (keys_->computeRayKeys(origin, p, s.ray))
-        for (const auto& k : s.ray) add(k, InsertScratch::kFree, s.free, s.outside_free);
+      for_each_ray_key(*keys_, origin, p, add_free);
       octomap::OcTreeKey key;
       if (keys_->coordToKeyChecked(p, key)) add(key, InsertScratch::kOccupied, s.occupied, s.outside_occupied);
     } else {
       const octomap::point3d direction = (p - origin).normalized();
       const octomap::point3d end = origin + direction * static_cast<float>(maxrange);
-      if (keys_->computeRayKeys(origin, end, s.ray))
-        for (const auto& k : s.ray) add(k, InsertScratch::kFree, s.free, s.outside_free);
+      for_each_ray_key(*keys_, origin, end, add_free);
     }
   }
   sort_unique(s.outside_free);

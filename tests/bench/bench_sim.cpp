@@ -150,7 +150,8 @@ void BM_LineOfSight(benchmark::State& state) {
     for (const auto& [a, b] : queries) visible += planner::line_of_sight(map, a, b) ? 1 : 0;
   state.counters["queries_per_s"] = benchmark::Counter(static_cast<double>(queries.size() * state.iterations()),
                                                        benchmark::Counter::kIsRate);
-  state.counters["visible_fraction"] = static_cast<double>(visible) / static_cast<double>(queries.size() * state.iterations());
+  state.counters["visible_fraction"] =
+      static_cast<double>(visible) / static_cast<double>(queries.size() * state.iterations());
 }
 BENCHMARK(BM_LineOfSight)->Unit(benchmark::kMillisecond);
 
