@@ -11,15 +11,16 @@ namespace oto::planner {
 
 // The key sets of one insertion, kept across calls so a scan allocates
 // nothing. stamp holds (generation << 3) | flags per dense grid cell; a
-// stale generation means no flag is set. Keys outside the dense grid (rays
-// leaving the exploration bounds) go to sorted, de-duplicated vectors.
+// stale generation means no flag is set. Only cells inside the bounds are
+// kept; endpoints outside them (de-duplicated by key) still cast their rays.
 struct OccupancyMap::InsertScratch {
   static constexpr uint32_t kEndpoint = 1, kFree = 2, kOccupied = 4;
   std::vector<uint32_t> stamp;
   uint32_t generation = 0;
   std::vector<octomap::point3d> endpoints;
-  std::vector<octomap::OcTreeKey> free, occupied;
-  std::vector<octomap::OcTreeKey> outside_endpoints, outside_free, outside_occupied;
+  std::vector<octomap::OcTreeKey> outside_endpoints;
+  std::vector<size_t> free, occupied;  // dense indices
+  std::vector<size_t> touched;  // cells whose node is new or changed occupancy
 };
 
 namespace {
@@ -202,25 +203,22 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
     if (cells_[*idx] == static_cast<uint8_t>(CellState::kOccupied)) surface_changed_.push_back(*idx);
     set(*idx, CellState::kOccupied);
   }
-  // Every changed key has a node (nodes are never deleted).
   const float occupied_log_odds = keys_->getOccupancyThresLog();
-  for (const auto& [key, is_new] : changed_keys_) {
-    const octomap::point3d c = keys_->keyToCoord(key);
-    const auto idx = grid_.index(Eigen::Vector3f(c.x(), c.y(), c.z()));
-    if (!idx || hit_[*idx]) continue;
-    set(*idx, log_odds_[*idx] >= occupied_log_odds ? CellState::kOccupied : CellState::kFree);
+  for (size_t idx : scratch_->touched) {
+    if (hit_[idx]) continue;
+    set(idx, log_odds_[idx] >= occupied_log_odds ? CellState::kOccupied : CellState::kFree);
   }
-  changed_keys_.clear();
   return changed_;
 }
 
-void OccupancyMap::update_leaf(const octomap::OcTreeKey& key, float& log_odds, bool hit) {
+bool OccupancyMap::update_leaf(float& log_odds, bool hit) const {
   const float update = hit ? keys_->getProbHitLog() : keys_->getProbMissLog();
   const float clamp_min = keys_->getClampingThresMinLog(), clamp_max = keys_->getClampingThresMaxLog();
   const float occupied = keys_->getOccupancyThresLog();
   const bool is_new = std::isnan(log_odds);
   // updateNode's early abort: a leaf at the clamping bound in the update's direction.
-  if (!is_new && ((update >= 0 && log_odds >= clamp_max) || (update <= 0 && log_odds <= clamp_min))) return;
+  if (!is_new && ((update >= 0 && log_odds >= clamp_max) || (update <= 0 && log_odds <= clamp_min)))
+    return false;
   const bool occupied_before = !is_new && log_odds >= occupied;
   float v = (is_new ? 0.0f : log_odds) + update;  // a new OcTreeNode starts at log-odds 0
   if (v < clamp_min)
@@ -228,15 +226,7 @@ void OccupancyMap::update_leaf(const octomap::OcTreeKey& key, float& log_odds, b
   else if (v > clamp_max)
     v = clamp_max;
   log_odds = v;
-  if (is_new) {
-    changed_keys_.insert({key, true});
-  } else if (occupied_before != (v >= occupied)) {
-    const auto it = changed_keys_.find(key);
-    if (it == changed_keys_.end())
-      changed_keys_.insert({key, false});
-    else if (!it->second)
-      changed_keys_.erase(it);
-  }
+  return is_new || occupied_before != (v >= occupied);
 }
 
 // Equivalent to keys_->insertPointCloud(cloud, origin, max_range_m,
@@ -245,10 +235,9 @@ void OccupancyMap::update_leaf(const octomap::OcTreeKey& key, float& log_odds, b
 // a centre within max range adds its ray's keys to the free set and its own
 // key to the occupied set, one beyond adds the keys of the ray truncated at
 // max range to the free set only; occupied wins over free; every free key is
-// then updated as a miss and every occupied key as a hit, once each. The
-// sets are kept as flags over the dense grid instead of hash sets. Each key
-// is updated once and the two sets are disjoint, so the resulting tree and
-// set of changed keys do not depend on the order of the updates.
+// then updated as a miss and every occupied key as a hit, once each; except
+// that keys outside the bounds are dropped (their rays are still cast). The
+// sets are kept as flags over the dense grid instead of hash sets.
 void OccupancyMap::fuse(const octomap::Pointcloud& cloud, const octomap::point3d& origin) {
   InsertScratch& s = *scratch_;
   if (++s.generation >= (1u << 29)) {
@@ -275,15 +264,11 @@ void OccupancyMap::fuse(const octomap::Pointcloud& cloud, const octomap::point3d
     v |= flag;
     return true;
   };
-  auto add = [&](const octomap::OcTreeKey& k, uint32_t flag, std::vector<octomap::OcTreeKey>& inside,
-                 std::vector<octomap::OcTreeKey>& outside) {
+  auto add = [&](const octomap::OcTreeKey& k, uint32_t flag, std::vector<size_t>& set) {
     const int64_t i = dense(k);
-    if (i < 0)
-      outside.push_back(k);
-    else if (mark(i, flag))
-      inside.push_back(k);
-  };  auto add_free = [&](const octomap::OcTreeKey& k) { add(k, InsertScratch::kFree, s.free, s.outside_free); };
-
+    if (i >= 0 && mark(i, flag)) set.push_back(static_cast<size_t>(i));
+  };
+  auto add_free = [&](const octomap::OcTreeKey& k) { add(k, InsertScratch::kFree, s.free); };
 
   // Discretize: one endpoint per key, at the key's voxel centre.
   s.endpoints.clear();
@@ -303,35 +288,26 @@ void OccupancyMap::fuse(const octomap::Pointcloud& cloud, const octomap::point3d
   const double maxrange = config_.max_range_m;
   s.free.clear();
   s.occupied.clear();
-  s.outside_free.clear();
-  s.outside_occupied.clear();
   for (const octomap::point3d& p : s.endpoints) {
     if (maxrange < 0.0 || (p - origin).norm() <= maxrange) {
       for_each_ray_key(*keys_, origin, p, add_free);
       octomap::OcTreeKey key;
-      if (keys_->coordToKeyChecked(p, key)) add(key, InsertScratch::kOccupied, s.occupied, s.outside_occupied);
+      if (keys_->coordToKeyChecked(p, key)) add(key, InsertScratch::kOccupied, s.occupied);
     } else {
       const octomap::point3d direction = (p - origin).normalized();
       const octomap::point3d end = origin + direction * static_cast<float>(maxrange);
       for_each_ray_key(*keys_, origin, end, add_free);
     }
   }
-  sort_unique(s.outside_free);
-  sort_unique(s.outside_occupied);
 
-  // Occupied wins over free; free updates first, as OctoMap does.
-  auto outside = [&](const octomap::OcTreeKey& k) -> float& {
-    return outside_log_odds_.try_emplace(k, kNoNode).first->second;
-  };
-  for (const auto& k : s.free) {
-    const auto i = static_cast<size_t>(dense(k));
-    if (!(s.stamp[i] & InsertScratch::kOccupied)) update_leaf(k, log_odds_[i], false);
-  }
-  for (const auto& k : s.outside_free)
-    if (!std::binary_search(s.outside_occupied.begin(), s.outside_occupied.end(), k, KeyLess{}))
-      update_leaf(k, outside(k), false);
-  for (const auto& k : s.occupied) update_leaf(k, log_odds_[static_cast<size_t>(dense(k))], true);
-  for (const auto& k : s.outside_occupied) update_leaf(k, outside(k), true);
+  // Occupied wins over free. Each cell is updated once and the two sets are
+  // disjoint, so neither the log-odds nor the set of touched cells depends
+  // on the order of the updates.
+  s.touched.clear();
+  for (size_t i : s.free)
+    if (!(s.stamp[i] & InsertScratch::kOccupied) && update_leaf(log_odds_[i], false)) s.touched.push_back(i);
+  for (size_t i : s.occupied)
+    if (update_leaf(log_odds_[i], true)) s.touched.push_back(i);
 }
 
 CellState OccupancyMap::state(const Eigen::Vector3d& p_W) const {
@@ -354,7 +330,6 @@ std::unique_ptr<octomap::OcTree> OccupancyMap::to_octree() const {
     for (int a = 0; a < 3; ++a) key[a] = static_cast<octomap::key_type>(local[a] + first[a] + key_zero);
     tree->setNodeValue(key, log_odds_[i], false);
   }
-  for (const auto& [key, v] : outside_log_odds_) tree->setNodeValue(key, v, false);
   return tree;
 }
 

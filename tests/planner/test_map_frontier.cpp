@@ -74,13 +74,14 @@ TEST(OccupancyMap, SavesAnOctomapFile) {
   std::filesystem::remove(file);
 }
 
-// OccupancyMap fuses scans into flat log-odds storage with its own key sets
-// and OctoMap's update rules; the tree it exports must hold exactly the
-// log-odds, and be pruned exactly like, OctoMap's own insertPointCloud
-// (discretized, max range) of the same scans. A room without a ceiling (rays leave the bounds), scanned from
-// poses that see different sides of a pillar (grazing rays flip cells
-// free <-> occupied), each scan twice (nodes clamp).
-TEST(OccupancyMap, TreeMatchesOctomapsOwnInsertion) {
+// OccupancyMap fuses scans into a flat log-odds array with its own key sets
+// and OctoMap's update rules; every cell inside the bounds must hold exactly
+// the log-odds of OctoMap's own insertPointCloud (discretized, max range) of
+// the same scans, and the exported tree nothing else. A room without a
+// ceiling (rays leave the bounds), scanned from poses that see different
+// sides of a pillar (grazing rays flip cells free <-> occupied), each scan
+// twice (nodes clamp).
+TEST(OccupancyMap, LogOddsMatchOctomapsOwnInsertion) {
   testing::AnalyticWorld w;
   w.add_room(0, 0, 10, 8, 3.0);
   w.boxes.emplace_back(Eigen::Vector3d(4.5, 3.5, 0), Eigen::Vector3d(5.5, 4.5, 2.0));
@@ -102,16 +103,26 @@ TEST(OccupancyMap, TreeMatchesOctomapsOwnInsertion) {
       for (const auto& d : scan.no_return_dirs_W) cloud.push_back(o + octomap::point3d(d.x(), d.y(), d.z()) * beyond);
       reference.insertPointCloud(cloud, o, c.max_range_m, false, true);
     }
-  ASSERT_GT(reference.getNumLeafNodes(), 1000u);
+  reference.expand();  // every leaf at full depth, one per cell
   const auto tree = map.to_octree();
-  size_t compared = 0, mismatched = 0;
+  tree->expand();
+  auto in_bounds = [&](const octomap::point3d& p) {
+    return map.index_W(Eigen::Vector3d(p.x(), p.y(), p.z() - c.z_shift_m)).has_value();
+  };
+  size_t compared = 0, mismatched = 0, outside = 0;
   for (auto it = reference.begin_leafs(); it != reference.end_leafs(); ++it) {
+    if (!in_bounds(it.getCoordinate())) {
+      ++outside;
+      continue;
+    }
     const octomap::OcTreeNode* node = tree->search(it.getKey());
     ++compared;
     if (node == nullptr || node->getLogOdds() != it->getLogOdds()) ++mismatched;
   }
+  ASSERT_GT(compared, 1000u);
+  ASSERT_GT(outside, 100u);  // the scans do leave the bounds
   EXPECT_EQ(mismatched, 0u) << "of " << compared << " leaves";
-  EXPECT_EQ(tree->getNumLeafNodes(), reference.getNumLeafNodes());
+  EXPECT_EQ(tree->getNumLeafNodes(), compared);  // and nothing else
 }
 
 std::vector<size_t> frontiers(const OccupancyMap& map) {

@@ -1,13 +1,13 @@
 #pragma once
-// The robot's own occupancy map, built from scans only. Scans are fused with
-// OctoMap's rules (its key sets, log-odds updates, clamping and change
-// detection, bit for bit) into flat log-odds storage: an array over the
-// exploration bounds, a hash map for the cells outside them. Reading and
-// updating a leaf is then one array access instead of a walk down the
-// octree, which was a third of a garage run. The cell states are mirrored
-// into a dense grid for fast queries; to_octree() rebuilds the OcTree for
-// .bt export. Each insertion reports the cells that changed state, which is
-// what selective frontier updating feeds on.
+// The robot's own occupancy map over the exploration bounds, built from
+// scans only. Scans are fused with OctoMap's rules (its key sets, log-odds
+// updates and clamping, bit for bit for every cell inside the bounds; cells
+// outside are not kept) into a flat log-odds array: updating a leaf is one
+// array access instead of a walk down an octree, which was a third of a
+// garage run. The cell states are mirrored into a dense grid for fast
+// queries; to_octree() rebuilds the OcTree for .bt export. Each insertion
+// reports the cells that changed state, which is what selective frontier
+// updating feeds on.
 //
 // In the dense grid a cell that ever held a return stays occupied ("sticky
 // hits"): the worlds are static and returns are accurate to centimetres,
@@ -20,13 +20,10 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "oto/types/scan.hpp"
 #include "oto/types/voxel_grid.hpp"
-
-#include <octomap/OcTreeKey.h>
 
 namespace octomath {
 class Vector3;
@@ -63,7 +60,8 @@ class OccupancyMap {
   OccupancyMap& operator=(const OccupancyMap&) = delete;
 
   // Integrates a scan; returns the dense-grid indices of the cells inside the
-  // bounds that changed state (unknown -> known, or free <-> occupied).
+  // bounds that changed state (unknown -> known, or free <-> occupied), in no
+  // particular order.
   const std::vector<size_t>& insert(const Scan& scan);
   // What the last insert returned, and the cells whose surface point
   // (surface_W) it set while their state stayed occupied: together,
@@ -126,14 +124,8 @@ class OccupancyMap {
   // A tree that never holds a node: OctoMap's key arithmetic, ray keys and
   // log-odds parameters.
   std::unique_ptr<octomap::OcTree> keys_;
-  // Log-odds per dense cell, NaN where OctoMap would have no node; cells
-  // outside the bounds (rays leaving them) in a hash map.
+  // Log-odds per dense cell, NaN where OctoMap would have no node.
   std::vector<float> log_odds_;
-  std::unordered_map<octomap::OcTreeKey, float, octomap::OcTreeKey::KeyHash> outside_log_odds_;
-  // OctoMap's change detection, with its container and sequence of
-  // operations: the order in which insert() reports changes is the order
-  // this map iterates in, as it was when the fusion ran in an OcTree.
-  octomap::KeyBoolMap changed_keys_;
   Eigen::Vector3d shift_M_W_;  // p_M = p_W + shift_M_W_
   VoxelGrid grid_;
   std::vector<uint8_t> cells_;  // CellState per grid cell
@@ -151,8 +143,9 @@ class OccupancyMap {
   // sets and updates as OcTree::insertPointCloud(..., discretize=true).
   void fuse(const octomap::Pointcloud& cloud, const octomap::point3d& origin);
   // OcTree::updateNode(key, hit, lazy_eval=false) on the leaf whose log-odds
-  // is `log_odds` (NaN: no node yet), change detection included.
-  void update_leaf(const octomap::OcTreeKey& key, float& log_odds, bool hit);
+  // is `log_odds` (NaN: no node yet); true if the node is new or changed
+  // occupancy (what OctoMap's change detection reports).
+  bool update_leaf(float& log_odds, bool hit) const;
 };
 
 }  // namespace oto::planner
