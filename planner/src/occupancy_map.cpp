@@ -178,7 +178,7 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
   fuse(cloud, origin);
 
   // Mirror the changes into the dense grid; report only real state changes
-  // (OctoMap also reports occupancy updates that did not cross the threshold).
+  // (a touched cell may keep its state: a sticky hit, or a footprint cell).
   changed_.swap(pending_);
   pending_.clear();
   occupancy_changed_.swap(pending_occupancy_);
@@ -229,7 +229,7 @@ bool OccupancyMap::update_leaf(float& log_odds, bool hit) const {
   return is_new || occupied_before != (v >= occupied);
 }
 
-// Equivalent to keys_->insertPointCloud(cloud, origin, max_range_m,
+// Equivalent to OcTree::insertPointCloud(cloud, origin, max_range_m,
 // lazy_eval=false, discretize=true) of OctoMap 1.9 (no bounding box set):
 // the endpoints are de-duplicated by key and replaced by their voxel centres;
 // a centre within max range adds its ray's keys to the free set and its own

@@ -136,7 +136,7 @@ class OccupancyMap {
   std::vector<size_t> occupancy_changed_, pending_occupancy_;
   std::vector<size_t> pending_;  // footprint changes not yet reported
   size_t known_ = 0;
-  // Reused buffers of update_tree (the key sets of one scan).
+  // Reused buffers of fuse (the key sets of one scan).
   struct InsertScratch;
   std::unique_ptr<InsertScratch> scratch_;
   // Fuses one discretized point cloud with the same free and occupied key
