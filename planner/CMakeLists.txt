@@ -22,6 +22,7 @@ add_library(oto_planner
   src/viewpoints.cpp
   src/viewpoint_graph.cpp
   src/viewpoint_selection.cpp
+  src/viewpoint_commitment.cpp
   src/roadmap.cpp
   src/subspaces.cpp
   src/exploration_planner.cpp

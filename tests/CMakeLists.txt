@@ -33,6 +33,7 @@ oto_planner_test(test_nbvp planner/test_nbvp.cpp)
 oto_planner_test(test_gbp planner/test_gbp.cpp)
 oto_planner_test(test_ground_path planner/test_ground_path.cpp)
 oto_planner_test(test_cell_map planner/test_cell_map.cpp)
+oto_planner_test(test_viewpoint_commitment planner/test_viewpoint_commitment.cpp)
 
 oto_test(test_raycaster sim/test_raycaster.cpp)
 oto_test(test_lidar sim/test_lidar.cpp)

@@ -51,6 +51,7 @@ void ExplorationConfig::validate() const {
   subspaces.validate();
   atsp.validate();
   inspection.validate();
+  commitment.validate();
   oto.validate();
   if (!(frontier_window_m > 0.0)) throw std::invalid_argument("frontier_window_m: must be > 0");
   if (frontier_cluster_min_cells < 1) throw std::invalid_argument("frontier_cluster_min_cells: must be >= 1");
@@ -80,7 +81,8 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
       }()),
       rng_(config.seed),
       inspection_(config.inspection),
-      enclosed_detector_(config.oto.enclosed) {}
+      enclosed_detector_(config.oto.enclosed),
+      commitment_(config.commitment) {}
 
 void ExplorationPlanner::add_scan(const Scan& scan) {
   const std::vector<size_t>& changed =
@@ -280,7 +282,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
         start_cell = *end_cell;
         field.emplace(trav_, start_cell, reach);
       } else {
-        committed_goal_.reset();
+        commitment_.reset();
         result.path = std::move(*out);
         result.mode = "escape";
         result.times.total_ms = ms_since(t_start);
@@ -426,24 +428,15 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   if (global_goal &&
       !(subspaces_.goal(*global_goal) && subspaces_.state(*global_goal) == SubspaceState::kExploring))
     global_goal.reset();
-  // Commit to the first viewpoint until it is reached (or 20 s pass, or it
-  // becomes unreachable): the randomized covers and the open tour's free end
-  // differ from cycle to cycle, and following a new first stop every second
-  // makes the vehicle dither between equally good directions. The commitment
-  // holds even if the tour comes up empty meanwhile: targets near the
-  // horizon's edge leave it as the robot moves, and dropping the viewpoint
-  // then rocks the robot between it and the global goal.
+  // The first viewpoint committed to is kept until reached (see
+  // ViewpointCommitment); on arrival what it promised is given up.
   std::optional<size_t> committed;
-  if (committed_goal_ && t_s - commit_time_s_ < 20.0 && robot_field.distance_m(*committed_goal_)) {
-    if ((trav_.base_W(*committed_goal_) - base).norm() < 0.5) {
-      // Reached: whatever it promised and the scans from here did not
-      // deliver is given up, so the next cover does not send the robot back.
-      for (const Viewpoint& v : local.viewpoints)
-        if (v.floor_cell == *committed_goal_)
-          for (int t : v.targets)
-            for (size_t c : local.targets[t].cells) coverage_.give_up(c);
+  if (const std::optional<size_t> goal = commitment_.goal();
+      goal && !commitment_.lapsed(t_s) && robot_field.distance_m(*goal)) {
+    if (commitment_.reached(trav_.base_W(*goal), base)) {
+      for (size_t c : commitment_.arrive(local)) coverage_.give_up(c);
     } else {
-      committed = committed_goal_;
+      committed = goal;
     }
   }
   const bool tour_found = tour && !tour->viewpoints.empty();
@@ -461,8 +454,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
       const Viewpoint& v = local.viewpoints[tour->viewpoints[k]];
       if (!committed || (v.base_W - trav_.base_W(*committed)).norm() > 1.0) stops.push_back(v.floor_cell);
     }
-    if (!committed || *committed != stops[1]) commit_time_s_ = t_s;
-    committed_goal_ = stops[1];
+    if (!committed) commitment_.commit(local, tour->viewpoints[0], t_s);
     // Legs are smoothed one by one: string pulling across a stop would cut
     // the viewpoint itself out of the path.
     if (const auto first = robot_field.path_to(stops[1])) {
@@ -477,7 +469,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     }
     result.mode = "local";
   } else {
-    committed_goal_.reset();
+    commitment_.reset();
     // Nothing (worth it) to see here: drive to the global goal, skipping unreachable ones.
     if (global_commit_) {
       global_goal = global_commit_;

@@ -23,6 +23,7 @@
 #include "oto/planner/subspaces.hpp"
 #include "oto/planner/surface_coverage.hpp"
 #include "oto/planner/traversability.hpp"
+#include "oto/planner/viewpoint_commitment.hpp"
 #include "oto/planner/viewpoint_evaluation.hpp"
 #include "oto/planner/viewpoint_refinement.hpp"
 #include "oto/planner/viewpoint_selection.hpp"
@@ -58,6 +59,7 @@ struct ExplorationConfig {
   Roadmap::Config roadmap;
   AtspSolver::Config atsp;
   FrontierInspection::Config inspection;
+  ViewpointCommitment::Config commitment;
   double frontier_window_m = 60.0;    // full-map frontier detection window (TARE: rolling grid)
   int frontier_cluster_min_cells = 8;
   int local_tour_kicks = 150;         // ATSP effort per local tour (10 tours per cycle)
@@ -119,8 +121,7 @@ class ExplorationPlanner : public Planner {
   EnclosedRegionMemory enclosed_regions_;
   std::optional<Eigen::Vector3d> last_detection_W_;
   double last_detection_s_ = 0.0;
-  std::optional<size_t> committed_goal_;  // floor cell of the viewpoint being driven to
-  double commit_time_s_ = 0.0;
+  ViewpointCommitment commitment_;  // the local tour's first viewpoint being driven to
   std::optional<size_t> global_commit_;  // subspace being driven to in global mode
   double global_commit_time_s_ = 0.0;
 };
