@@ -479,7 +479,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     }
     bool routed = false;
     for (int attempt = 0; attempt < 3 && global_goal && !routed; ++attempt) {
-      const size_t goal = *subspaces_.goal(*global_goal);
+      const size_t goal = *subspaces_.refresh_goal(*global_goal, trav_);
       if (const auto path = path_through({start_cell, goal})) {
         result.path = *path;
         routed = true;

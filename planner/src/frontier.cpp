@@ -1,8 +1,9 @@
 #include "oto/planner/frontier.hpp"
 
 #include <algorithm>
-#include <deque>
-#include <unordered_set>
+#include <cstdint>
+
+#include "oto/planner/cell_map.hpp"
 
 namespace oto::planner {
 
@@ -40,23 +41,29 @@ std::vector<FrontierCluster> cluster_frontiers(const OccupancyMap& map, const st
   const auto& g = map.grid();
   std::vector<size_t> sorted = cells;
   std::sort(sorted.begin(), sorted.end());
-  std::unordered_set<size_t> open(sorted.begin(), sorted.end());
+  // Cells not yet in a cluster: 1 = open. Flat open addressing, because
+  // each cell probes its 26 neighbours and most probes miss.
+  CellMap<uint8_t> open(sorted.size());
+  for (size_t i : sorted) open.try_emplace(i).first = 1;
+  const auto take = [&open](size_t i) {
+    uint8_t* o = open.find(i);
+    if (!o || !*o) return false;
+    *o = 0;
+    return true;
+  };
   std::vector<FrontierCluster> clusters;
   for (size_t seed : sorted) {
-    if (!open.erase(seed)) continue;
+    if (!take(seed)) continue;
     FrontierCluster c;
-    std::deque<size_t> queue{seed};
-    while (!queue.empty()) {
-      const size_t i = queue.front();
-      queue.pop_front();
-      c.cells.push_back(i);
-      const auto l = g.local(i);
+    c.cells.push_back(seed);  // breadth first: the cells are the queue
+    for (size_t head = 0; head < c.cells.size(); ++head) {
+      const auto l = g.local(c.cells[head]);
       for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
             if (!g.contains_local(l.x() + dx, l.y() + dy, l.z() + dz)) continue;
             const size_t j = g.index_of_local(l.x() + dx, l.y() + dy, l.z() + dz);
-            if (open.erase(j)) queue.push_back(j);
+            if (take(j)) c.cells.push_back(j);
           }
     }
     if (c.cells.size() < min_size) continue;

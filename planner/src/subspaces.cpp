@@ -98,6 +98,14 @@ void Subspaces::update_from_frontiers(const std::vector<FrontierCluster>& open_c
   }
 }
 
+std::optional<size_t> Subspaces::refresh_goal(size_t cell, const TraversabilityMap& trav) {
+  std::optional<size_t>& goal = goal_[cell];
+  if (!goal || trav.is_traversable(*goal)) return goal;
+  // From half a metre above: the refined floor may lie a cell higher.
+  if (const auto moved = trav.floor_near(trav.base_W(*goal) + Eigen::Vector3d(0, 0, 0.5), 1.0, 1.0)) goal = moved;
+  return goal;
+}
+
 void Subspaces::accept_as_covered(size_t cell, const Eigen::Vector3d& robot_W) {
   state_[cell] = SubspaceState::kCovered;
   goal_[cell].reset();

@@ -251,19 +251,27 @@ std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, 
     return std::nullopt;
   };
   if (auto c = column(l.x(), l.y())) return c;
-  const auto n = static_cast<int64_t>(std::ceil(radius_m / map_.resolution_m()));
-  std::optional<size_t> best;
-  int64_t best_d2 = n * n + 1;
-  for (int64_t dy = -n; dy <= n; ++dy)
-    for (int64_t dx = -n; dx <= n; ++dx) {
-      const int64_t d2 = dx * dx + dy * dy;
-      if (d2 >= best_d2) continue;
-      if (auto c = column(l.x() + dx, l.y() + dy)) {
-        best = c;
-        best_d2 = d2;
-      }
-    }
-  return best;
+  const auto n = static_cast<int>(std::ceil(radius_m / map_.resolution_m()));
+  if (n <= 0) return std::nullopt;
+  for (const auto& [dx, dy] : disc_by_distance(n))
+    if (auto c = column(l.x() + dx, l.y() + dy)) return c;
+  return std::nullopt;
+}
+
+const std::vector<std::array<int, 2>>& TraversabilityMap::disc_by_distance(int n) const {
+  if (static_cast<size_t>(n) >= disc_by_distance_.size()) disc_by_distance_.resize(n + 1);
+  std::vector<std::array<int, 2>>& disc = disc_by_distance_[n];
+  if (disc.empty()) {
+    for (int dy = -n; dy <= n; ++dy)
+      for (int dx = -n; dx <= n; ++dx)
+        if (const int d2 = dx * dx + dy * dy; d2 > 0 && d2 <= n * n) disc.push_back({dx, dy});
+    // Stable: equal distances keep row order (dy, then dx), the tie-break of
+    // a scan over the square that keeps the first nearest column.
+    std::stable_sort(disc.begin(), disc.end(), [](const auto& a, const auto& b) {
+      return a[0] * a[0] + a[1] * a[1] < b[0] * b[0] + b[1] * b[1];
+    });
+  }
+  return disc;
 }
 
 }  // namespace oto::planner

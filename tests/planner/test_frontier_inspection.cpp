@@ -59,7 +59,8 @@ TEST(FrontierInspection, JambHidesFrontiersUntilTheRobotStandsInTheDoorway) {
     }
   }
   // Once inspected, a cell stays so (from anywhere).
-  EXPECT_EQ(inspection.update(room.map, room.frontiers, Eigen::Vector3d(2, 2, 0.75)).size(), open.size());
+  EXPECT_EQ(inspection.update(room.map, room.frontiers, Eigen::Vector3d(2, 2, 0.75)).size(),
+            open.size());
 }
 
 TEST(Subspaces, OpenReachableFrontiersKeepACellExploringWhereverTheRobotIs) {
@@ -128,12 +129,46 @@ TEST(Subspaces, NoGoalWhereTheRobotAlreadyGaveUp) {
   EXPECT_LT((room.trav.base_W(*other.goal(*cell)) - at_goal).norm(), 1e-9);
 }
 
+// Garage oto seed 9: two subspaces were marked unreachable because later
+// scans had refined their goal cells away (a search to a cell that is no
+// longer floor fails at once). refresh_goal moves such a goal to the
+// nearest floor within 1 m (and keeps it when there is none).
+TEST(Subspaces, AGoalTheMapRefinedAwayMovesToTheNearestFloor) {
+  MappedRoom room;
+  const auto clusters = cluster_frontiers(room.map, room.frontiers, 8);
+  ASSERT_FALSE(clusters.empty());
+  Subspaces subspaces(kBounds, Subspaces::Config{});
+  subspaces.update_from_frontiers(clusters, room.trav, 0);
+  const auto cell = subspaces.cell_of(clusters.front().lowest_W);
+  ASSERT_TRUE(cell && subspaces.goal(*cell));
+  const size_t old_goal = *subspaces.goal(*cell);
+  EXPECT_EQ(subspaces.refresh_goal(*cell, room.trav), old_goal);  // still floor: kept
+
+  // A crate appears on the goal (outside, beside the door) and is scanned
+  // from the doorway and beyond it.
+  const Eigen::Vector3d at = room.trav.base_W(old_goal);
+  testing::AnalyticWorld w = testing::room_with_door(true);
+  w.boxes.emplace_back(Eigen::Vector3d(at.x() - 0.3, at.y() - 0.3, 0.0),
+                       Eigen::Vector3d(at.x() + 0.3, at.y() + 0.3, 1.0));
+  for (double x : {9.0, 10.1, 11.5}) room.map.insert(testing::lidar_scan(w, {x, 3.75, 0.75}));
+  room.trav.invalidate();
+  ASSERT_FALSE(room.trav.is_traversable(old_goal)) << "goal " << at.transpose();
+
+  const auto moved = subspaces.refresh_goal(*cell, room.trav);
+  ASSERT_TRUE(moved);
+  EXPECT_EQ(subspaces.goal(*cell), moved);
+  EXPECT_NE(*moved, old_goal);
+  EXPECT_TRUE(room.trav.is_traversable(*moved));
+  EXPECT_LE((room.trav.base_W(*moved) - at).head<2>().norm(), 1.0 + 0.5 * room.map.resolution_m());
+}
+
 TEST(Subspaces, ATallClusterIsReachedFromItsLowestCell) {
   // A doorway's cluster runs from the floor to above the walls: its centroid
   // hangs 2.6 m up, more than the 2 m a floor may lie below a goal.
   const MappedRoom room;
   FrontierCluster tall;
-  tall.cells.assign(room.frontiers.begin(), room.frontiers.begin() + std::min<size_t>(40, room.frontiers.size()));
+  tall.cells.assign(room.frontiers.begin(),
+                    room.frontiers.begin() + std::min<size_t>(40, room.frontiers.size()));
   tall.centroid_W = Eigen::Vector3d(10.6, 3.75, 2.6);
   tall.lowest_W = Eigen::Vector3d(10.6, 3.75, 0.3);
   Subspaces subspaces(kBounds, Subspaces::Config{});

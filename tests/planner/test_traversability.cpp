@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "analytic_scans.hpp"
 #include "oto/planner/graph_search.hpp"
 #include "oto/planner/traversability.hpp"
@@ -201,6 +203,56 @@ TEST(Traversability, NoStairsOntoACrateThroughAStepTooHigh) {
 // cell with a traversability map built fresh on the same occupancy map. A
 // shelf hangs at the top of the body height (only the highest layer the
 // clearance reads), a low step stands at the lower deck's edge.
+// floor_near's answer, by the definition: the column under p_W, else the
+// nearest column within the radius (the first in row order at equal
+// distance), each searched from p_W's height down to the drop.
+std::optional<size_t> floor_near_by_definition(const OccupancyMap& map, const TraversabilityMap& trav,
+                                               const Eigen::Vector3d& p_W, double max_drop_m, double radius_m) {
+  const auto& g = map.grid();
+  const auto l = map.local_W(p_W);
+  const auto drop = static_cast<int64_t>(std::ceil(max_drop_m / map.resolution_m()));
+  const auto n = static_cast<int64_t>(std::ceil(radius_m / map.resolution_m()));
+  std::optional<size_t> best;
+  int64_t best_d2 = -1;
+  for (int64_t dy = -n; dy <= n; ++dy)
+    for (int64_t dx = -n; dx <= n; ++dx) {
+      const int64_t d2 = dx * dx + dy * dy;
+      if (d2 > n * n || (best && d2 >= best_d2)) continue;
+      for (int64_t z = l.z(); z >= l.z() - drop; --z) {
+        if (!g.contains_local(l.x() + dx, l.y() + dy, z)) continue;
+        const size_t c = g.index_of_local(l.x() + dx, l.y() + dy, z);
+        if (trav.is_traversable(c)) {
+          best = c;
+          best_d2 = d2;
+          break;
+        }
+      }
+    }
+  return best;
+}
+
+TEST(Traversability, FloorNearIsTheNearestColumnWithFloor) {
+  TwoDecks w;
+  OccupancyMap map(map_config());
+  drive_and_map(w, map, 52.0);
+  const TraversabilityMap trav(map, {});
+  size_t found = 0, queries = 0;
+  // Over the walls, the ramp's side and the decks' edges, at every height.
+  for (double x = -2.0; x <= 56.0; x += 0.37)
+    for (double y = -1.0; y <= 7.0; y += 0.41)
+      for (double z : {0.3, 1.5, 3.9, 5.5})
+        for (const auto& [drop, radius] : {std::pair{1.0, 0.0}, {1.0, 1.0}, {2.0, 6.0}, {4.0, 0.5}}) {
+          const Eigen::Vector3d p(x, y, z);
+          const auto expected = floor_near_by_definition(map, trav, p, drop, radius);
+          ASSERT_EQ(trav.floor_near(p, drop, radius), expected)
+              << "at (" << x << ", " << y << ", " << z << "), drop " << drop << ", radius " << radius;
+          found += expected.has_value();
+          ++queries;
+        }
+  EXPECT_GT(found, queries / 4);  // the comparison covered real floor
+  EXPECT_LT(found, queries);      // and places without any
+}
+
 TEST(Traversability, IncrementalInvalidationMatchesAFreshMap) {
   TwoDecks w;
   w.world.boxes.emplace_back(Eigen::Vector3d(5, 0, 1.08), Eigen::Vector3d(6, 1.5, 1.3));

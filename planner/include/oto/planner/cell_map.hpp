@@ -40,6 +40,7 @@ class CellMap {
       if (s.cell == kEmpty) return nullptr;
     }
   }
+  Value* find(size_t cell) { return const_cast<Value*>(std::as_const(*this).find(cell)); }
 
   // The value of `cell`, and whether it was inserted (value-initialised) now.
   // The reference stays valid until the next insertion.

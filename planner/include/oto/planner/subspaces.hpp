@@ -39,6 +39,11 @@ class Subspaces {
   void update_from_frontiers(const std::vector<FrontierCluster>& open_clusters, const TraversabilityMap& trav,
                              size_t reopen_margin_cells);
   void mark_unreachable(size_t cell) { unreachable_[cell] = 1; }
+  // The cell's goal, checked against the current map: scans after it was
+  // set can refine its floor away (a ramp's cells), and a search to it then
+  // fails at once although the ground round it is reachable. Such a goal
+  // moves to the nearest floor within 1 m (kept if there is none).
+  std::optional<size_t> refresh_goal(size_t cell, const TraversabilityMap& trav);
   // The robot stood at the cell's goal (at robot_W) and its scans from there
   // resolved nothing more: covered until new evidence reopens it (the planner
   // also closes the cell's open frontiers). A goal within reached_radius_m

@@ -127,6 +127,10 @@ class TraversabilityMap {
   std::vector<size_t> noted_changes_;         // map cells changed since the last refresh()
   std::vector<size_t> floors_dropped_;        // scratch of invalidate(changed)
   mutable std::vector<uint32_t> bfs_stamp_;   // scratch of on_ground_of_size (generation stamps)
+  // Column offsets {dx, dy} of floor_near's search within n cells, nearest
+  // first and, at equal distance, in row order; indexed by n, built on demand.
+  const std::vector<std::array<int, 2>>& disc_by_distance(int n) const;
+  mutable std::vector<std::vector<std::array<int, 2>>> disc_by_distance_;
   mutable uint32_t bfs_generation_ = 0;
   std::array<double, 63> step_m_;         // step lengths by (dx, dy, dz) offset, |dz| <= 3
   std::array<double, 256> penalty_by_code_;  // proximity_penalty by cache_ code
