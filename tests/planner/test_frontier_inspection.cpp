@@ -38,6 +38,16 @@ struct MappedRoom {
   }
 };
 
+// The room's frontier clusters fed to `subspaces`: the subspace of the
+// largest one (nullopt if there is none).
+std::optional<size_t> open_largest_cluster(const MappedRoom& room, Subspaces& subspaces,
+                                           std::vector<FrontierCluster>& clusters) {
+  clusters = cluster_frontiers(room.map, room.frontiers, 8);
+  if (clusters.empty()) return std::nullopt;
+  subspaces.update_from_frontiers(clusters, room.trav, 0);
+  return subspaces.cell_of(clusters.front().lowest_W);
+}
+
 TEST(FrontierInspection, JambHidesFrontiersUntilTheRobotStandsInTheDoorway) {
   const MappedRoom room;
   ASSERT_FALSE(room.frontiers.empty());
@@ -104,11 +114,9 @@ TEST(Subspaces, OpenReachableFrontiersKeepACellExploringWhereverTheRobotIs) {
 // elsewhere in the cell still reopens it.
 TEST(Subspaces, NoGoalWhereTheRobotAlreadyGaveUp) {
   const MappedRoom room;
-  const auto clusters = cluster_frontiers(room.map, room.frontiers, 8);
-  ASSERT_FALSE(clusters.empty());
   Subspaces subspaces(kBounds, Subspaces::Config{});
-  subspaces.update_from_frontiers(clusters, room.trav, 0);
-  const auto cell = subspaces.cell_of(clusters.front().lowest_W);
+  std::vector<FrontierCluster> clusters;
+  const auto cell = open_largest_cluster(room, subspaces, clusters);
   ASSERT_TRUE(cell && subspaces.goal(*cell));
   // Standing on the goal, the robot gives up on the cell.
   const Eigen::Vector3d at_goal = room.trav.base_W(*subspaces.goal(*cell));
@@ -135,11 +143,9 @@ TEST(Subspaces, NoGoalWhereTheRobotAlreadyGaveUp) {
 // nearest floor within 1 m (and keeps it when there is none).
 TEST(Subspaces, AGoalTheMapRefinedAwayMovesToTheNearestFloor) {
   MappedRoom room;
-  const auto clusters = cluster_frontiers(room.map, room.frontiers, 8);
-  ASSERT_FALSE(clusters.empty());
   Subspaces subspaces(kBounds, Subspaces::Config{});
-  subspaces.update_from_frontiers(clusters, room.trav, 0);
-  const auto cell = subspaces.cell_of(clusters.front().lowest_W);
+  std::vector<FrontierCluster> clusters;
+  const auto cell = open_largest_cluster(room, subspaces, clusters);
   ASSERT_TRUE(cell && subspaces.goal(*cell));
   const size_t old_goal = *subspaces.goal(*cell);
   EXPECT_EQ(subspaces.refresh_goal(*cell, room.trav), old_goal);  // still floor: kept
