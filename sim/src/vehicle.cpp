@@ -92,14 +92,21 @@ Vehicle::Track Vehicle::make_track(const Path& path, bool moved_since_planned) c
     while (next + 1 < in.size() && (xy(in[next]) - p).norm() < 0.5 * config_.lookahead_m) ++next;
   } else {
     // The vehicle braked on past the start of a path that waited: it joins
-    // the path at the closest point of the segments leaving those waypoints,
-    // first driving there if it is off by more than a corner's reach.
-    // Steering straight for the first waypoint beyond them cut across ground
-    // the planner never checked (GBP on the maze, seed 2, t = 702 s: up to
-    // 0.3 m off the planned leg, into a wall corner).
+    // the path at the closest point of its first stretch (as long as the
+    // vehicle is from the start, plus half a lookahead), first driving there
+    // if it is off by more than a corner's reach. Steering straight for the
+    // first waypoint beyond cut across ground the planner never checked (GBP
+    // on the maze, seed 2, t = 702 s: up to 0.3 m off the planned leg, into a
+    // wall corner); looking only at the waypoints within half a lookahead
+    // sent a vehicle that had braked further than that back to the start, a
+    // swing behind it (OTO on the garage, seed 8, t = 2916 s: into a car).
+    // The stretch ends early so that the return leg of a path doubling back
+    // is never joined before its turning point.
+    const double stretch_m = (xy(in[0]) - p).norm() + 0.5 * config_.lookahead_m;
     double join_dist = std::numeric_limits<double>::infinity();
     Eigen::Vector3d join = in[0];
-    for (size_t k = 0; k + 1 < in.size() && (xy(in[k]) - p).norm() < 0.5 * config_.lookahead_m; ++k) {
+    double along = 0.0;  // path length from the start to in[k]
+    for (size_t k = 0; k + 1 < in.size() && along <= stretch_m; ++k) {
       const Eigen::Vector3d q = in[k] + project(p, xy(in[k]), xy(in[k + 1])) * (in[k + 1] - in[k]);
       const double d = (xy(q) - p).norm();
       if (d < join_dist) {
@@ -107,6 +114,7 @@ Vehicle::Track Vehicle::make_track(const Path& path, bool moved_since_planned) c
         join = q;
         next = k + 1;
       }
+      along += (xy(in[k + 1]) - xy(in[k])).norm();
     }
     if (next > 0 && join_dist > kCornerReach_m) w.push_back(join);
   }

@@ -269,6 +269,44 @@ TEST(Vehicle, APathTakenAfterBrakingALittleIsJoinedWhereItIsClosest) {
   EXPECT_NEAR(v.state().pose.position_W.y(), -10.0, 0.3);
 }
 
+TEST(Vehicle, APathTakenAfterBrakingFarIsNotJoinedBehindTheVehicle) {
+  // OTO on the garage, seed 8, t = 2916 s (turned so the vehicle runs along
+  // +x): a car's side 0.33 m to the left of the vehicle's line. A new path
+  // started at the centre of the robot's cell, a little behind and to the
+  // left, and then bent right and on, away from the car. It waited while the
+  // vehicle braked 0.4 m on; the vehicle, then more than half a lookahead
+  // past the path's start, steered back towards that start, swung left and
+  // touched the car. It must join the path where it is closest instead.
+  const VehicleConfig cfg;
+  TriangleMesh m = open_floor();
+  // Where the vehicle is when the path comes (the same run without the car).
+  const Raycaster open_caster(m);
+  const Terrain open_terrain(open_caster, BodyConfig{});
+  Vehicle probe(cfg, open_terrain, Pose2_5{{0, 0, 0}, 0.0});
+  ASSERT_NO_FATAL_FAILURE(run_up_to_x10(probe, cfg));
+  const Eigen::Vector3d p0 = probe.state().pose.position_W;
+  testing::add_box(m, {static_cast<float>(p0.x() + 0.46), 0.33f, 0}, {static_cast<float>(p0.x() + 4.0), 2.0f, 1});
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  Vehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  ASSERT_NO_FATAL_FAILURE(run_up_to_x10(v, cfg));
+  auto at = [&](double dx, double dy) { return Eigen::Vector3d(p0.x() + dx, dy, 0); };
+  const Path path = path_of({at(-0.04, 0.12), at(0.19, -0.10), at(0.27, -0.16), at(0.37, -0.18), at(2.06, -0.18),
+                             at(8.0, -0.18)});
+  v.set_path(path);
+  double max_x = 0.0, max_y = 0.0;
+  for (int i = 0; i < 5000 && v.has_path(); ++i) {
+    v.step(kDt);
+    max_x = std::max(max_x, v.state().pose.position_W.x() - p0.x());
+    max_y = std::max(max_y, v.state().pose.position_W.y());
+  }
+  EXPECT_GT(max_x, 0.5 * cfg.lookahead_m);  // it braked on past the start by more than half a lookahead
+  EXPECT_LT(max_y, 0.01);                   // it never turned towards the car
+  EXPECT_EQ(v.refused_steps(), 0);
+  EXPECT_EQ(v.collision_events(), 0);
+  EXPECT_NEAR(v.state().pose.position_W.x(), p0.x() + 8.0, 0.3);
+}
+
 TEST(Vehicle, APathStartingAFewCentimetresBehindIsJoinedWithoutTurning) {
   // A planner starts its path at the centre of the robot's map cell: the
   // vehicle drives on along the path instead of turning back to that point.
