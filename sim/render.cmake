@@ -2,6 +2,9 @@
 # render_*.cpp files know OSMesa; see sim/include/oto/sim/render.hpp.
 add_library(oto_render
   src/render_scene.cpp
+  src/render_world.cpp
+  src/render_camera.cpp
+  src/render_overlay.cpp
   src/render_osmesa.cpp
   src/render_png.cpp
 )
