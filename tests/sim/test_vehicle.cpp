@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "oto/sim/vehicle.hpp"
 #include "test_meshes.hpp"
@@ -294,13 +295,18 @@ TEST(Vehicle, APathTakenAfterBrakingFarIsNotJoinedBehindTheVehicle) {
   const Path path = path_of({at(-0.04, 0.12), at(0.19, -0.10), at(0.27, -0.16), at(0.37, -0.18), at(2.06, -0.18),
                              at(8.0, -0.18)});
   v.set_path(path);
-  double max_x = 0.0, max_y = 0.0;
+  // The old path runs straight along +x: the first heading change is where
+  // the new path was taken.
+  std::optional<Eigen::Vector3d> taken_at;
+  double max_y = 0.0;
   for (int i = 0; i < 5000 && v.has_path(); ++i) {
     v.step(kDt);
-    max_x = std::max(max_x, v.state().pose.position_W.x() - p0.x());
+    if (!taken_at && std::abs(v.state().pose.yaw_rad) > 1e-9) taken_at = v.state().pose.position_W;
     max_y = std::max(max_y, v.state().pose.position_W.y());
   }
-  EXPECT_GT(max_x, 0.5 * cfg.lookahead_m);  // it braked on past the start by more than half a lookahead
+  ASSERT_TRUE(taken_at.has_value());
+  // It braked on past the start by more than half a lookahead (the case at hand).
+  EXPECT_GT((*taken_at - path.waypoints_W.front()).head<2>().norm(), 0.5 * cfg.lookahead_m);
   EXPECT_LT(max_y, 0.01);                   // it never turned towards the car
   EXPECT_EQ(v.refused_steps(), 0);
   EXPECT_EQ(v.collision_events(), 0);
