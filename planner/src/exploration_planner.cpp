@@ -497,14 +497,16 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     } else if (!subspaces_.exploring().empty()) {
       // Goals found unreachable this cycle are marked; try the rest next cycle.
       result.mode = "global_retry";
-    } else if (subspaces_.num_unreachable() == 0) {
+    } else {
+      // Nothing left that the robot can get to. Subspaces whose goals no
+      // path reaches (the top of a car the map holds as floor: garage oto
+      // seed 6, a goal 0.9 m above the top deck) do not keep it going: TARE
+      // leaves exploring cells its keypose graph cannot reach out of the
+      // global tour and ends (returns home) once no reachable one is left.
+      // How many there were is reported.
+      result.unreachable_subspaces = subspaces_.num_unreachable();
       result.status = PlanStatus::kDone;
       result.mode = "done";
-    } else {
-      // Exploring space is left that the robot cannot get to: say so.
-      result.unreachable_subspaces = subspaces_.num_unreachable();
-      result.status = PlanStatus::kStuck;
-      result.mode = "stuck";
     }
   }
   result.times.paths_ms = ms_since(t0);

@@ -117,16 +117,17 @@ std::string cycles_csv(const std::vector<apps::CycleRecord>& cycles) {
   std::string text = "t_s,mode,frontiers_ms,viewpoints_ms,selection_ms,global_ms,paths_ms,total_ms,"
                      "frontier_cells,candidates,selected,exploring_subspaces,target_blocks,target_weight,tour_gain,"
                      "searches,search_expansions,frontier_update_ms,full_frontier_ms,enclosed_ms,refinement_ms,"
-                     "enclosed,active_regions,refined_clusters\n";
+                     "enclosed,active_regions,refined_clusters,unreachable_subspaces\n";
   char line[384];
   for (const auto& c : cycles) {
     std::snprintf(line, sizeof(line),
-                  "%.1f,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%zu,%zu,%zu,%zu,%zu,%.0f,%.0f,%zu,%zu,%.3f,%.3f,%.3f,%.3f,%d,%zu,%zu\n",
+                  "%.1f,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%zu,%zu,%zu,%zu,%zu,%.0f,%.0f,%zu,%zu,%.3f,%.3f,%.3f,%.3f,%d,%zu,%zu,%zu\n",
                   c.t_s, c.mode.c_str(), c.times.frontiers_ms, c.times.viewpoints_ms, c.times.selection_ms,
                   c.times.global_ms, c.times.paths_ms, c.times.total_ms, c.frontier_cells, c.candidates,
                   c.selected, c.exploring, c.targets, c.target_weight, c.tour_gain, c.searches,
                   c.search_expansions, c.times.frontier_update_ms, c.times.full_frontier_ms, c.times.enclosed_ms,
-                  c.times.refinement_ms, c.enclosed ? 1 : 0, c.active_regions, c.refined_clusters);
+                  c.times.refinement_ms, c.enclosed ? 1 : 0, c.active_regions, c.refined_clusters,
+                  c.unreachable_subspaces);
     text += line;
   }
   return text;
@@ -256,6 +257,9 @@ int run(const Args& args) {
     std::vector<double> total;
     for (const auto& c : planner_driver->cycles()) total.push_back(c.times.total_ms);
     summary.add("planner_cycles", static_cast<uint64_t>(total.size())).add("planner_ms", median_p95(total));
+    // Exploring subspaces the planner found no path to when it stopped.
+    const auto& cycles = planner_driver->cycles();
+    summary.add("unreachable_subspaces", static_cast<uint64_t>(cycles.empty() ? 0 : cycles.back().unreachable_subspaces));
   }
   if (planner_driver && planner_config) {  // the hierarchical planner's own stages and parts
     std::vector<double> frontier, update, full;

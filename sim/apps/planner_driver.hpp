@@ -22,6 +22,7 @@ struct CycleRecord {
   size_t frontier_mismatches = 0;
   bool enclosed = false;
   size_t active_regions = 0, refined_clusters = 0;
+  size_t unreachable_subspaces = 0;
 };
 
 class PlannerDriver : public sim::Driver {
@@ -37,7 +38,7 @@ class PlannerDriver : public sim::Driver {
     cycles_.push_back({in.t_s, r.times, r.frontier_cells, r.viewpoint_candidates, r.selected_viewpoints,
                        r.exploring_subspaces, r.target_blocks, r.target_weight, r.tour_gain, r.searches,
                        r.search_expansions, r.mode, r.frontier_mismatches, r.enclosed, r.active_regions,
-                       r.refined_clusters});
+                       r.refined_clusters, r.unreachable_subspaces});
     sim::DriverCommand cmd;
     if (r.status == planner::PlanStatus::kDone) cmd.status = sim::DriverStatus::kDone;
     else if (r.status == planner::PlanStatus::kStuck) cmd.status = sim::DriverStatus::kStuck;

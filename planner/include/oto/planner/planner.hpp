@@ -28,7 +28,7 @@ struct PlanResult {
   size_t viewpoint_candidates = 0;
   size_t selected_viewpoints = 0;
   size_t exploring_subspaces = 0;
-  size_t unreachable_subspaces = 0;  // set when stuck
+  size_t unreachable_subspaces = 0;  // exploring subspaces found out of reach (set when done)
   size_t target_blocks = 0;
   double target_weight = 0;    // uncovered surface + frontier cells in the horizon
   double tour_gain = 0;
