@@ -28,6 +28,7 @@ oto_planner_test(test_viewpoint_evaluation planner/test_viewpoint_evaluation.cpp
 oto_planner_test(test_viewpoint_refinement planner/test_viewpoint_refinement.cpp)
 oto_planner_test(test_frontier_inspection planner/test_frontier_inspection.cpp)
 oto_planner_test(test_escape planner/test_escape.cpp)
+oto_planner_test(test_completion planner/test_completion.cpp)
 oto_planner_test(test_volumetric_gain planner/test_volumetric_gain.cpp)
 oto_planner_test(test_nbvp planner/test_nbvp.cpp)
 oto_planner_test(test_gbp planner/test_gbp.cpp)
