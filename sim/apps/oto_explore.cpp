@@ -254,11 +254,11 @@ int run(const Args& args) {
     out.write_text("oracle_route.csv", route_csv(oracle->route));
   }
   if (planner_driver) {
+    const auto& cycles = planner_driver->cycles();
     std::vector<double> total;
-    for (const auto& c : planner_driver->cycles()) total.push_back(c.times.total_ms);
+    for (const auto& c : cycles) total.push_back(c.times.total_ms);
     summary.add("planner_cycles", static_cast<uint64_t>(total.size())).add("planner_ms", median_p95(total));
     // Exploring subspaces the planner found no path to when it stopped.
-    const auto& cycles = planner_driver->cycles();
     summary.add("unreachable_subspaces", static_cast<uint64_t>(cycles.empty() ? 0 : cycles.back().unreachable_subspaces));
   }
   if (planner_driver && planner_config) {  // the hierarchical planner's own stages and parts

@@ -101,7 +101,7 @@ Vehicle::Track Vehicle::make_track(const Path& path, bool moved_since_planned) c
     // sent a vehicle that had braked further than that back to the start, a
     // swing behind it (OTO on the garage, seed 8, t = 2916 s: into a car).
     // The stretch ends early so that the return leg of a path doubling back
-    // is never joined before its turning point.
+    // is not joined before its turning point.
     const double stretch_m = (xy(in[0]) - p).norm() + 0.5 * config_.lookahead_m;
     double join_dist = std::numeric_limits<double>::infinity();
     Eigen::Vector3d join = in[0];
