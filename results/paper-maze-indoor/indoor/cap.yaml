@@ -1,3 +1,0 @@
-# oto_bench: methods other than oto on indoor stop at 2.000 x the longest oto exploration time (2152.000 s, seed 7)
-sim:
-  time_cap_s: 4304.000
