@@ -10,7 +10,7 @@
 # stay in the bench folder (about 3 MB per trial).
 #   scripts/collect_results.sh BENCH_DIR OUT_DIR [ORACLE_BENCH_DIR]
 # With ORACLE_BENCH_DIR (a bench of --methods oracle, see README), its
-# summaries and runs.md go to OUT_DIR/oracle/. Run `oto_bench report` on
+# summaries, thinned per-trial files and runs.md go to OUT_DIR/oracle/. Run `oto_bench report` on
 # BENCH_DIR first (with --oracle-from ORACLE_BENCH_DIR if there is one).
 set -euo pipefail
 if [[ $# -lt 2 || $# -gt 3 ]]; then
@@ -61,11 +61,14 @@ thin_metrics() {
 thin_cycles() {
   awk 'NR == 1 || NR % 10 == 2 { print; printed = NR } { last = $0 } END { if (NR > 1 && printed != NR) print last }' "$1"
 }
-(cd "$bench" && find . -path './logs' -prune -o -name summary.json -print) | while read -r f; do
-  d=$(dirname "$f")
-  if [[ -f "$bench/$d/metrics.csv" ]]; then thin_metrics "$bench/$d/metrics.csv" > "$stage/$d/metrics.csv"; fi
-  if [[ -f "$bench/$d/planner_cycles.csv" ]]; then thin_cycles "$bench/$d/planner_cycles.csv" > "$stage/$d/planner_cycles.csv"; fi
-done
+thin_trials() {  # thin_trials FROM TO: every trial's metrics.csv and planner_cycles.csv, thinned
+  (cd "$1" && find . -path './logs' -prune -o -name summary.json -print) | while read -r f; do
+    d=$(dirname "$f")
+    if [[ -f "$1/$d/metrics.csv" ]]; then thin_metrics "$1/$d/metrics.csv" > "$2/$d/metrics.csv"; fi
+    if [[ -f "$1/$d/planner_cycles.csv" ]]; then thin_cycles "$1/$d/planner_cycles.csv" > "$2/$d/planner_cycles.csv"; fi
+  done
+}
+thin_trials "$bench" "$stage"
 
 # The OTO renders of each world's lowest seed.
 mkdir -p "$stage/renders"
@@ -83,8 +86,11 @@ if [[ -n "$oracle" ]]; then
   mkdir -p "$stage/oracle"
   cp "$oracle/runs.md" "$oracle/bench.json" "$stage/oracle/"
   copy_summaries "$oracle" "$stage/oracle"
+  thin_trials "$oracle" "$stage/oracle"  # the oracle's time-to-coverage rows need its metrics
 fi
 
+# A README written for the folder (the command, what the numbers say) stays.
+[[ -f "$out/README.md" ]] && cp "$out/README.md" "$stage/README.md"
 rm -rf "$out"
 mv "$stage" "$out"
 trap - EXIT

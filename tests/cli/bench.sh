@@ -84,6 +84,10 @@ fi
 [[ $(wc -l < "$T/collected/mini/oto/seed-1/metrics.csv") -lt $(wc -l < "$T/whole/mini/oto/seed-1/metrics.csv") ]] || fail "metrics.csv not thinned"
 cmp "$T/whole/table.csv" "$T/collected/table.csv" && cmp "$T/whole/coverage_time.csv" "$T/collected/coverage_time.csv" \
   && echo "ok   collected folder: same table.csv and coverage_time.csv" || fail "collected folder's report differs"
+echo "notes on this run" > "$T/collected/README.md"
+"$ROOT/scripts/collect_results.sh" "$T/whole" "$T/collected" > "$T/collect2.log" 2>&1 || fail "collect_results.sh again: exit $?"
+grep -q "notes on this run" "$T/collected/README.md" 2> /dev/null && echo "ok   collecting again keeps the folder's README.md" \
+  || fail "collect_results.sh dropped the folder's README.md"
 
 # SIGINT while the first trials run.
 "$BENCH" "${COMMON[@]}" --jobs 2 --out "$T/int" > "$T/int.log" 2>&1 &
