@@ -10,8 +10,9 @@
 # stay in the bench folder (about 3 MB per trial).
 #   scripts/collect_results.sh BENCH_DIR OUT_DIR [ORACLE_BENCH_DIR]
 # With ORACLE_BENCH_DIR (a bench of --methods oracle, see README), its
-# summaries, thinned per-trial files and runs.md go to OUT_DIR/oracle/. Run `oto_bench report` on
-# BENCH_DIR first (with --oracle-from ORACLE_BENCH_DIR if there is one).
+# summaries, thinned per-trial files and runs.md go to OUT_DIR/oracle/.
+# Run `oto_bench report` on BENCH_DIR first (with --oracle-from
+# ORACLE_BENCH_DIR if there is one). A README.md already in OUT_DIR is kept.
 set -euo pipefail
 if [[ $# -lt 2 || $# -gt 3 ]]; then
   echo "usage: scripts/collect_results.sh BENCH_DIR OUT_DIR [ORACLE_BENCH_DIR]" >&2
