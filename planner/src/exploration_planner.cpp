@@ -95,6 +95,7 @@ void ExplorationPlanner::add_scan(const Scan& scan) {
   }
   trav_.note_last_insert();
   coverage_.update(scan);
+  track_since_plan_W_.push_back(scan.origin_W - Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m));
 }
 
 void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, PlanResult& result) {
@@ -249,6 +250,10 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   trav_.refresh();
   const Eigen::Vector3d base = robot.position_W;
   roadmap_.add_pose(base, trav_);
+  // Where the robot went since the last plan, for arrival at a viewpoint.
+  std::vector<Eigen::Vector3d> track_W;
+  track_W.swap(track_since_plan_W_);
+  track_W.push_back(base);
 
   auto t0 = Clock::now();
   update_frontiers(base, result);
@@ -433,7 +438,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   std::optional<size_t> committed;
   if (const std::optional<size_t> goal = commitment_.goal();
       goal && !commitment_.lapsed(t_s) && robot_field.distance_m(*goal)) {
-    if (commitment_.reached(trav_.base_W(*goal), base)) {
+    if (commitment_.reached_along(trav_.base_W(*goal), track_W)) {
       for (size_t c : commitment_.arrive(local)) coverage_.give_up(c);
     } else {
       committed = goal;

@@ -1,5 +1,6 @@
 #include "oto/planner/viewpoint_commitment.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace oto::planner {
@@ -25,6 +26,20 @@ void append_target_cells(const LocalViewpoints& local, const Viewpoint& v,
 }
 
 }  // namespace
+
+bool ViewpointCommitment::reached_along(const Eigen::Vector3d& goal_base_W,
+                                        const std::vector<Eigen::Vector3d>& track_W) const {
+  for (size_t k = 0; k < track_W.size(); ++k) {
+    if (reached(goal_base_W, track_W[k])) return true;
+    if (k == 0) continue;
+    const Eigen::Vector3d ab = track_W[k] - track_W[k - 1];
+    const double len_sq = ab.squaredNorm();
+    if (len_sq == 0.0) continue;
+    const double t = std::clamp((goal_base_W - track_W[k - 1]).dot(ab) / len_sq, 0.0, 1.0);
+    if (reached(goal_base_W, track_W[k - 1] + t * ab)) return true;
+  }
+  return false;
+}
 
 void ViewpointCommitment::commit(const LocalViewpoints& local, int viewpoint, double t_s) {
   if (viewpoint < 0 || static_cast<size_t>(viewpoint) >= local.viewpoints.size())

@@ -93,6 +93,28 @@ TEST(ViewpointCommitment, HoldsForHoldSecondsAndReachesWithinTheRadius) {
   EXPECT_FALSE(commitment.reached(goal_W, Eigen::Vector3d(7.4, 0.3, 0.0)));
 }
 
+// Checked once a second, a robot at 2 m/s is 2 m further each time: passing
+// 0.3 m beside the goal between two checks is an arrival, 0.7 m is not.
+TEST(ViewpointCommitment, ReachedAnywhereAlongTheTrackSinceTheLastCheck) {
+  const ViewpointCommitment commitment({/*hold_s=*/20.0, /*reached_radius_m=*/0.5});
+  const Eigen::Vector3d goal(5.0, 0.0, 0.0);
+  auto track = [](double y) {
+    std::vector<Eigen::Vector3d> t;
+    for (double x : {3.9, 4.3, 4.7, 5.1, 5.5, 5.9}) t.emplace_back(x + 0.2, y, 0.0);  // samples 0.4 m apart
+    return t;
+  };
+  EXPECT_TRUE(commitment.reached_along(goal, track(0.3)));
+  EXPECT_FALSE(commitment.reached(goal, track(0.3).back()));  // the end alone is 1.1 m past
+  EXPECT_FALSE(commitment.reached_along(goal, track(0.7)));
+  // Between two samples 2 m apart (a track of only the two checks).
+  EXPECT_TRUE(commitment.reached_along(goal, {{4.0, 0.4, 0.0}, {6.0, 0.4, 0.0}}));
+  EXPECT_FALSE(commitment.reached_along(goal, {{4.0, 0.4, 0.0}, {4.4, 0.4, 0.0}}));  // stops short
+  EXPECT_TRUE(commitment.reached_along(goal, {{5.2, 0.1, 0.0}}));  // one position: as reached()
+  EXPECT_FALSE(commitment.reached_along(goal, {}));
+  // Another deck: 3.5 m above, never reached.
+  EXPECT_FALSE(commitment.reached_along(goal, {{4.0, 0.0, 3.5}, {6.0, 0.0, 3.5}}));
+}
+
 TEST(ViewpointCommitment, RejectsBadConfigAndIndices) {
   EXPECT_THROW(ViewpointCommitment({0.0, 0.5}), std::invalid_argument);
   EXPECT_THROW(ViewpointCommitment({20.0, -1.0}), std::invalid_argument);

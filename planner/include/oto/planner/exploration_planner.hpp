@@ -122,6 +122,7 @@ class ExplorationPlanner : public Planner {
   std::optional<Eigen::Vector3d> last_detection_W_;
   double last_detection_s_ = 0.0;
   ViewpointCommitment commitment_;  // the local tour's first viewpoint being driven to
+  std::vector<Eigen::Vector3d> track_since_plan_W_;  // base positions at the scans since the last plan
   std::optional<size_t> global_commit_;  // subspace being driven to in global mode
   double global_commit_time_s_ = 0.0;
 };

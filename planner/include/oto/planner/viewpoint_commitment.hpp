@@ -41,6 +41,11 @@ class ViewpointCommitment {
   bool reached(const Eigen::Vector3d& goal_base_W, const Eigen::Vector3d& robot_base_W) const {
     return (goal_base_W - robot_base_W).norm() < config_.reached_radius_m;
   }
+  // Reached anywhere along track_W, the robot's base positions since the
+  // last check in order (the current one last), joined by straight lines:
+  // checked once a second, a vehicle at 2 m/s passes a viewpoint between
+  // checks, and turning back for it was a reversal every ~20 m of a garage run.
+  bool reached_along(const Eigen::Vector3d& goal_base_W, const std::vector<Eigen::Vector3d>& track_W) const;
 
   // Commits to local.viewpoints[viewpoint] at t_s and remembers its target cells.
   void commit(const LocalViewpoints& local, int viewpoint, double t_s);
