@@ -327,16 +327,19 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     const int robot_node = roadmap_.nearest(base);
     std::vector<int> node(exploring.size());
     std::vector<Eigen::Vector3d> goal_W(exploring.size());
-    std::map<int, std::vector<double>> dist_cache;
-    auto from = [&](int n) -> const std::vector<double>& {
-      auto it = dist_cache.find(n);
-      if (it == dist_cache.end()) it = dist_cache.emplace(n, roadmap_.distances_from(n)).first;
-      return it->second;
-    };
     for (size_t i = 0; i < exploring.size(); ++i) {
       goal_W[i] = trav_.base_W(*subspaces_.goal(exploring[i]));
       node[i] = roadmap_.nearest(goal_W[i]);
     }
+    // Only the distances between these nodes are read.
+    std::vector<int> wanted_nodes = node;
+    wanted_nodes.push_back(robot_node);
+    std::map<int, std::vector<double>> dist_cache;
+    auto from = [&](int n) -> const std::vector<double>& {
+      auto it = dist_cache.find(n);
+      if (it == dist_cache.end()) it = dist_cache.emplace(n, roadmap_.distances_from(n, wanted_nodes)).first;
+      return it->second;
+    };
     auto cost = [&](int na, const Eigen::Vector3d& a, int nb, const Eigen::Vector3d& b) {
       const double via = from(na)[nb] + (roadmap_.node(na) - a).norm() + (roadmap_.node(nb) - b).norm();
       return std::isfinite(via) ? std::max(via, (a - b).norm()) : 1e6 + (a - b).norm();

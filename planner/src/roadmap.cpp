@@ -51,9 +51,19 @@ int Roadmap::nearest(const Eigen::Vector3d& p_W) const {
   return best;
 }
 
-std::vector<double> Roadmap::distances_from(int source) const {
+std::vector<double> Roadmap::distances_from(int source, const std::vector<int>& targets) const {
   std::vector<double> dist(nodes_.size(), std::numeric_limits<double>::infinity());
   if (source < 0) return dist;
+  std::vector<char> wanted;  // targets whose distance is not final yet
+  size_t left = 0;
+  if (!targets.empty()) {
+    wanted.assign(nodes_.size(), 0);
+    for (int t : targets)
+      if (t >= 0 && static_cast<size_t>(t) < nodes_.size() && !wanted[t]) {
+        wanted[t] = 1;
+        ++left;
+      }
+  }
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
   dist[source] = 0.0;
@@ -62,6 +72,12 @@ std::vector<double> Roadmap::distances_from(int source) const {
     const auto [d, u] = open.top();
     open.pop();
     if (d > dist[u]) continue;
+    // A node leaves the queue at its final distance (entries are pushed on
+    // strict improvement only, so this happens once per node).
+    if (!wanted.empty() && wanted[u]) {
+      wanted[u] = 0;
+      if (--left == 0) break;
+    }
     for (const Edge& e : edges_[u])
       if (d + e.cost < dist[e.to]) {
         dist[e.to] = d + e.cost;

@@ -103,5 +103,31 @@ TEST(StartAtRobot, UnchangedWhereTheRobotHasNoFloorOrThePathIsAPoint) {
   EXPECT_EQ(start_at_robot(room.trav, a, point).waypoints_W, point.waypoints_W);
 }
 
+// The roadmap of a drive round the crate room: distances to a few targets
+// from a search that stops once they are final equal the full search's, bit
+// for bit, and an unreachable or repeated target changes nothing.
+TEST(Roadmap, DistancesToTargetsEqualTheFullSearchs) {
+  const CrateRoom room;
+  Roadmap roadmap(Roadmap::Config{});
+  for (double y = 1.5; y <= 8.5; y += 2.33)
+    for (int i = 0; i <= 8; ++i) {
+      const double x = (static_cast<int>(y) % 2 == 1) ? 1.0 + i : 9.0 - i;  // a serpentine
+      roadmap.add_pose(room.floor_at(x, y), room.trav);
+    }
+  ASSERT_GT(roadmap.size(), 15u);
+  const int n = static_cast<int>(roadmap.size());
+  const std::vector<double> full = roadmap.distances_from(0);
+  for (const std::vector<int>& targets : {std::vector<int>{1}, {n - 1, 3, 3}, {n / 2, -1, n + 5}}) {
+    const std::vector<double> part = roadmap.distances_from(0, targets);
+    for (int t : targets)
+      if (t >= 0 && t < n) {
+        EXPECT_TRUE(std::isfinite(full[t])) << t;
+        EXPECT_EQ(part[t], full[t]) << t;
+      }
+  }
+  EXPECT_EQ(roadmap.distances_from(n - 1, {0})[0], roadmap.distances_from(n - 1)[0]);
+  EXPECT_NE(roadmap.distances_from(0, {1}), full);  // it did stop early: far nodes are not final
+}
+
 }  // namespace
 }  // namespace oto::planner

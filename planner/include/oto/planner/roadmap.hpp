@@ -25,8 +25,10 @@ class Roadmap {
   const Eigen::Vector3d& node(size_t i) const { return nodes_[i]; }
   // Nearest node to p (Euclidean, prefers the same level), or -1 if empty.
   int nearest(const Eigen::Vector3d& p_W) const;
-  // Shortest roadmap distances from node `source` to all nodes (inf if unreachable).
-  std::vector<double> distances_from(int source) const;
+  // Shortest roadmap distances from node `source` to all nodes (inf if
+  // unreachable). Given `targets`, the search stops once all of theirs are
+  // final: only those entries are then exact, the rest upper bounds.
+  std::vector<double> distances_from(int source, const std::vector<int>& targets = {}) const;
 
  private:
   struct Edge {
