@@ -17,6 +17,7 @@ add_library(oto_planner
   src/frontier_inspection.cpp
   src/traversability.cpp
   src/graph_search.cpp
+  src/blocked_sight_cache.cpp
   src/line_of_sight.cpp
   src/surface_coverage.cpp
   src/viewpoints.cpp

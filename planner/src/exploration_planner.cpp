@@ -56,6 +56,7 @@ void ExplorationConfig::validate() const {
   if (!(frontier_window_m > 0.0)) throw std::invalid_argument("frontier_window_m: must be > 0");
   if (frontier_cluster_min_cells < 1) throw std::invalid_argument("frontier_cluster_min_cells: must be >= 1");
   if (local_tour_kicks < 1) throw std::invalid_argument("local_tour_kicks: must be >= 1");
+  if (global_tour_kicks < 1) throw std::invalid_argument("global_tour_kicks: must be >= 1");
 }
 
 ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Pose2_5& start)
@@ -73,7 +74,11 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
       coverage_(map_, config.coverage),
       subspaces_(config.map.bounds_W, config.subspaces),
       roadmap_(config.roadmap),
-      solver_(config.atsp),
+      solver_([&] {
+        AtspSolver::Config a = config.atsp;
+        a.max_kicks = config.global_tour_kicks;
+        return a;
+      }()),
       local_solver_([&] {
         AtspSolver::Config a = config.atsp;
         a.max_kicks = config.local_tour_kicks;  // ten tours per cycle: keep each cheap
@@ -296,7 +301,8 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     }
   }
   const DistanceField& robot_field = *field;
-  LocalViewpoints local = build_viewpoints(trav_, coverage_, frontiers_, robot_field, base, config_.viewpoints);
+  LocalViewpoints local =
+      build_viewpoints(trav_, coverage_, frontiers_, robot_field, base, config_.viewpoints, &blocked_sight_);
   result.viewpoint_candidates = local.num_candidates;
   result.target_blocks = local.targets.size();
   for (const auto& t : local.targets) result.target_weight += t.weight;

@@ -28,11 +28,43 @@ std::vector<size_t> FullFrontierDetector::detect(const OccupancyMap& map,
   const auto& g = map.grid();
   const auto lo = map.local_W(window_W.min());
   const auto hi = map.local_W(window_W.max());
+  const int64_t nx = g.dims().x(), ny = g.dims().y();
+  const int64_t x0 = std::max<int64_t>(0, lo.x()), x1 = std::min(hi.x(), nx - 1);
   std::vector<size_t> out;
+  if (x0 > x1) return out;
+  // A row pass first: an UNKNOWN cell with a FREE 4-neighbour (the rule's
+  // first, necessary part; off-grid counts as unknown) is flagged with
+  // straight-line byte comparisons the compiler vectorises; only flagged
+  // cells get the whole rule. The result is the rule applied to every cell.
+  constexpr uint8_t kUnknown = static_cast<uint8_t>(CellState::kUnknown);
+  constexpr uint8_t kFree = static_cast<uint8_t>(CellState::kFree);
+  const size_t width = static_cast<size_t>(x1 - x0 + 1);
+  const std::vector<uint8_t> off_grid(width, kUnknown);
+  std::vector<uint8_t> padded(width + 2), flag(width);  // padded[i + 1] = row[x0 + i]
+  const uint8_t* states = map.states();
   for (int64_t z = std::max<int64_t>(0, lo.z()); z <= std::min(hi.z(), g.dims().z() - 1); ++z)
-    for (int64_t y = std::max<int64_t>(0, lo.y()); y <= std::min(hi.y(), g.dims().y() - 1); ++y)
-      for (int64_t x = std::max<int64_t>(0, lo.x()); x <= std::min(hi.x(), g.dims().x() - 1); ++x)
-        if (is_frontier(map, x, y, z)) out.push_back(g.index_of_local(x, y, z));
+    for (int64_t y = std::max<int64_t>(0, lo.y()); y <= std::min(hi.y(), ny - 1); ++y) {
+      const uint8_t* row = states + g.index_of_local(x0, y, z);
+      const uint8_t* south = y > 0 ? row - nx : off_grid.data();
+      const uint8_t* north = y + 1 < ny ? row + nx : off_grid.data();
+      padded.front() = x0 > 0 ? row[-1] : kUnknown;
+      padded.back() = x1 + 1 < nx ? row[width] : kUnknown;
+      std::copy(row, row + width, padded.begin() + 1);
+      const uint8_t* west = padded.data();      // west[i] = row[i - 1]
+      const uint8_t* east = padded.data() + 2;  // east[i] = row[i + 1]
+      uint8_t any = 0;
+      for (size_t i = 0; i < width; ++i) {
+        const uint8_t f = (row[i] == kUnknown) &
+                          ((west[i] == kFree) | (east[i] == kFree) | (south[i] == kFree) | (north[i] == kFree));
+        flag[i] = f;
+        any |= f;
+      }
+      if (!any) continue;
+      for (size_t i = 0; i < width; ++i) {
+        const int64_t x = x0 + static_cast<int64_t>(i);
+        if (flag[i] && is_frontier(map, x, y, z)) out.push_back(g.index_of_local(x, y, z));
+      }
+    }
   return out;  // sorted: generated in index order
 }
 

@@ -5,8 +5,8 @@
 
 namespace oto::planner {
 
-bool line_of_sight(const OccupancyMap& map, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
-                   int skip_end_cells) {
+std::optional<size_t> first_blocking_cell(const OccupancyMap& map, const Eigen::Vector3d& a_W,
+                                          const Eigen::Vector3d& b_W, int skip_end_cells) {
   const double res = map.resolution_m();
   auto cell = map.local_W(a_W);
   const auto goal = map.local_W(b_W);
@@ -32,14 +32,20 @@ bool line_of_sight(const OccupancyMap& map, const Eigen::Vector3d& a_W, const Ei
     const bool near_end = std::abs(cell.x() - goal.x()) <= skip_end_cells &&
                           std::abs(cell.y() - goal.y()) <= skip_end_cells &&
                           std::abs(cell.z() - goal.z()) <= skip_end_cells;
-    if (near_end) return true;
-    if (map.state_local(cell.x(), cell.y(), cell.z()) == CellState::kOccupied) return false;
+    if (near_end) return std::nullopt;
+    if (map.state_local(cell.x(), cell.y(), cell.z()) == CellState::kOccupied)
+      return map.grid().index_of_local(cell.x(), cell.y(), cell.z());
     int k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-    if (t_max[k] > 1.0) return true;  // passed b without reaching its neighbourhood (rounding)
+    if (t_max[k] > 1.0) return std::nullopt;  // passed b without reaching its neighbourhood (rounding)
     cell[k] += step[k];
     t_max[k] += t_delta[k];
   }
-  return true;
+  return std::nullopt;
+}
+
+bool line_of_sight(const OccupancyMap& map, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
+                   int skip_end_cells) {
+  return !first_blocking_cell(map, a_W, b_W, skip_end_cells).has_value();
 }
 
 }  // namespace oto::planner

@@ -36,18 +36,35 @@ struct KeyLess {
   bool operator()(const octomap::OcTreeKey& a, const octomap::OcTreeKey& b) const { return packed(a) < packed(b); }
 };
 
+// Where OctoMap keys fall in the dense grid: local = key - offset, per axis.
+struct DenseFrame {
+  int64_t offset[3], dims[3], stride[3];
+};
+
 // The keys OcTreeBaseImpl::computeRayKeys(origin, end, ray) of OctoMap 1.9
-// puts in `ray`, handed to f in the same order without the KeyRay: the cells
-// the segment crosses from origin's up to the one before end's (none if
-// both share a cell), by the same 3D DDA with the same float and double
-// arithmetic. False, with no key, if an end is outside the tree's key range.
+// puts in `ray`, in the same order, handed to f as dense grid indices (keys
+// outside the grid are skipped): the cells the segment crosses from origin's
+// up to the one before end's (none if both share a cell), by the same 3D DDA
+// with the same float and double arithmetic. The dense index and the
+// in-grid test follow the walk one axis step at a time, which is cheaper than
+// converting each key. False, with no cell, if an end is outside the tree's
+// key range.
 template <class F>
-bool for_each_ray_key(const octomap::OcTree& tree, const octomap::point3d& origin, const octomap::point3d& end,
-                      F&& f) {
+bool for_each_ray_cell(const octomap::OcTree& tree, const DenseFrame& frame, const octomap::point3d& origin,
+                       const octomap::point3d& end, F&& f) {
   octomap::OcTreeKey key, key_end;
   if (!tree.coordToKeyChecked(origin, key) || !tree.coordToKeyChecked(end, key_end)) return false;
   if (key == key_end) return true;
-  f(key);
+  int64_t local[3], index = 0;
+  bool inside[3];
+  int outside_axes = 0;
+  for (int i = 0; i < 3; ++i) {
+    local[i] = int64_t{key[i]} - frame.offset[i];
+    inside[i] = local[i] >= 0 && local[i] < frame.dims[i];
+    outside_axes += inside[i] ? 0 : 1;
+    index += local[i] * frame.stride[i];
+  }
+  if (outside_axes == 0) f(index);
   octomap::point3d direction = end - origin;
   const auto length = static_cast<float>(direction.norm());
   direction /= length;
@@ -65,14 +82,23 @@ bool for_each_ray_key(const octomap::OcTree& tree, const octomap::point3d& origi
     t_max[i] = (border - origin(i)) / direction(i);
     t_delta[i] = res / std::fabs(direction(i));
   }
+  auto argmin = [&t_max] {
+    return t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+  };
+  int dim = argmin();
   for (;;) {
-    const int dim = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
     key[dim] = static_cast<octomap::key_type>(key[dim] + step[dim]);
     t_max[dim] += t_delta[dim];
     if (key == key_end) return true;
+    local[dim] += step[dim];
+    index += step[dim] * frame.stride[dim];
+    const bool now_inside = local[dim] >= 0 && local[dim] < frame.dims[dim];
+    outside_axes += (inside[dim] ? 1 : 0) - (now_inside ? 1 : 0);
+    inside[dim] = now_inside;
+    dim = argmin();  // t_max[dim] is also the minimum the next line tests
     // Past the segment's length without reaching end's cell (rounding).
-    if (std::min(std::min(t_max[0], t_max[1]), t_max[2]) > length) return true;
-    f(key);
+    if (t_max[dim] > length) return true;
+    if (outside_axes == 0) f(index);
   }
 }
 
@@ -268,7 +294,17 @@ void OccupancyMap::fuse(const octomap::Pointcloud& cloud, const octomap::point3d
     const int64_t i = dense(k);
     if (i >= 0 && mark(i, flag)) set.push_back(static_cast<size_t>(i));
   };
-  auto add_free = [&](const octomap::OcTreeKey& k) { add(k, InsertScratch::kFree, s.free); };
+  auto add_free = [&](int64_t i) {
+    if (mark(i, InsertScratch::kFree)) s.free.push_back(static_cast<size_t>(i));
+  };
+  DenseFrame frame;
+  for (int a = 0; a < 3; ++a) {
+    frame.offset[a] = int64_t{key_zero} + first[a];
+    frame.dims[a] = dims[a];
+  }
+  frame.stride[0] = 1;
+  frame.stride[1] = dims.x();
+  frame.stride[2] = dims.x() * dims.y();
 
   // Discretize: one endpoint per key, at the key's voxel centre.
   s.endpoints.clear();
@@ -290,13 +326,13 @@ void OccupancyMap::fuse(const octomap::Pointcloud& cloud, const octomap::point3d
   s.occupied.clear();
   for (const octomap::point3d& p : s.endpoints) {
     if (maxrange < 0.0 || (p - origin).norm() <= maxrange) {
-      for_each_ray_key(*keys_, origin, p, add_free);
+      for_each_ray_cell(*keys_, frame, origin, p, add_free);
       octomap::OcTreeKey key;
       if (keys_->coordToKeyChecked(p, key)) add(key, InsertScratch::kOccupied, s.occupied);
     } else {
       const octomap::point3d direction = (p - origin).normalized();
       const octomap::point3d end = origin + direction * static_cast<float>(maxrange);
-      for_each_ray_key(*keys_, origin, end, add_free);
+      for_each_ray_cell(*keys_, frame, origin, end, add_free);
     }
   }
 

@@ -30,13 +30,16 @@ struct SensorCone {
       : range_sq(range_m * range_m),
         min_range_sq(config.min_range_m * config.min_range_m),
         tan_fov(std::tan(config.vertical_fov_half_deg * std::numbers::pi / 180.0)) {}
-  bool sees(const OccupancyMap& map, const Eigen::Vector3d& eye_W, const Eigen::Vector3d& p_W) const {
+  // Range and field of view only.
+  bool covers(const Eigen::Vector3d& eye_W, const Eigen::Vector3d& p_W) const {
     const Eigen::Vector3d d = p_W - eye_W;
     const double dist_sq = d.squaredNorm();
     if (dist_sq > range_sq || dist_sq < min_range_sq) return false;
     // |elevation| <= fov  <=>  |dz| <= tan(fov) * horizontal distance.
-    if (std::abs(d.z()) > tan_fov * d.head<2>().norm()) return false;
-    return line_of_sight(map, eye_W, p_W);
+    return std::abs(d.z()) <= tan_fov * d.head<2>().norm();
+  }
+  bool sees(const OccupancyMap& map, const Eigen::Vector3d& eye_W, const Eigen::Vector3d& p_W) const {
+    return covers(eye_W, p_W) && line_of_sight(map, eye_W, p_W);
   }
 };
 
@@ -49,7 +52,8 @@ bool sees(const OccupancyMap& map, const Eigen::Vector3d& eye_W, const Eigen::Ve
 
 LocalViewpoints build_viewpoints(const TraversabilityMap& trav, const SurfaceCoverage& coverage,
                                  const std::vector<size_t>& frontier_cells, const DistanceField& robot_field,
-                                 const Eigen::Vector3d& robot_base_W, const ViewpointConfig& config) {
+                                 const Eigen::Vector3d& robot_base_W, const ViewpointConfig& config,
+                                 BlockedSightCache* blocked) {
   config.validate();
   const OccupancyMap& map = trav.map();
   LocalViewpoints out;
@@ -101,6 +105,19 @@ LocalViewpoints build_viewpoints(const TraversabilityMap& trav, const SurfaceCov
   for (int c = 0; c < static_cast<int>(candidates.size()); ++c) buckets[bucket(candidates[c].base_W)].push_back(c);
   const Eigen::Vector3d eye(0, 0, config.sensor_height_m);
   const SensorCone cone(range, config);
+  // Line of sight, or the last cycle's blocker if it is still occupied.
+  auto in_sight = [&](const Viewpoint& v, const TargetBlock& target) {
+    if (blocked) {
+      const auto b = blocked->blocker(v.floor_cell, target.cell);
+      if (b && map.state(*b) == CellState::kOccupied) {
+        blocked->note(v.floor_cell, target.cell, *b);
+        return false;
+      }
+    }
+    const auto b = first_blocking_cell(map, v.base_W + eye, target.position_W);
+    if (b && blocked) blocked->note(v.floor_cell, target.cell, *b);
+    return !b;
+  };
   for (int t = 0; t < static_cast<int>(out.targets.size()); ++t) {
     const auto [bx, by] = bucket(out.targets[t].position_W);
     for (int64_t dy = -1; dy <= 1; ++dy)
@@ -109,12 +126,13 @@ LocalViewpoints build_viewpoints(const TraversabilityMap& trav, const SurfaceCov
         if (it == buckets.end()) continue;
         for (int c : it->second) {
           Viewpoint& v = candidates[c];
-          if (!cone.sees(map, v.base_W + eye, out.targets[t].position_W)) continue;
+          if (!cone.covers(v.base_W + eye, out.targets[t].position_W) || !in_sight(v, out.targets[t])) continue;
           v.targets.push_back(t);
           v.gain += out.targets[t].weight;
         }
       }
   }
+  if (blocked) blocked->next_cycle();
   for (auto& v : candidates)
     if (!v.targets.empty()) {
       std::sort(v.targets.begin(), v.targets.end());

@@ -87,7 +87,8 @@ class Bench {
 
     // Oto trials first (in trial order), then the others as their world's cap is known,
     // method by method in --methods order: the first method named after oto (tare, for
-    // the paper's comparison) is done on every world before the next one starts.
+    // the paper's comparison) is done on every world before the next one starts; within
+    // a method, next_ready() takes the longest world first.
     for (const auto& k : selection_)
       if (k.method == kCapMethod) {
         if (is_finished(opt_.out, k))
@@ -227,9 +228,28 @@ class Bench {
     queue_ = keep;
   }
 
+  // The next trial to start: oto's in queue order; then, method by method,
+  // the world where oto explored longest first (the cap's source, known once
+  // the world is released), so the bench does not end on one long trial
+  // running alone. Ties and uncapped worlds keep the queue's order.
+  std::vector<TrialKey>::iterator next_ready() {
+    auto best = queue_.end();
+    std::pair<size_t, double> best_rank;
+    for (auto it = queue_.begin(); it != queue_.end(); ++it) {
+      if (!ready(*it)) continue;
+      if (it->method == kCapMethod) return it;
+      const auto& cap = state_.at(it->world).cap;
+      const std::pair<size_t, double> rank{method_rank(it->method), cap ? -cap->max_oto_time_s : 0.0};
+      if (best == queue_.end() || rank < best_rank) {
+        best = it;
+        best_rank = rank;
+      }
+    }
+    return best;
+  }
+
   bool launch_next(ChildPool& pool) {
-    const auto it =
-        std::find_if(queue_.begin(), queue_.end(), [&](const TrialKey& k) { return ready(k); });
+    const auto it = next_ready();
     if (it == queue_.end()) return false;
     const TrialKey key = *it;
     queue_.erase(it);

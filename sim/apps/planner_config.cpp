@@ -121,7 +121,7 @@ void read_oto(const Section& s, planner::OtoConfig& c) {
 void read_section(const Section& s, planner::ExplorationConfig& c) {
   // nbvp and gbp: the baselines' own parameters, read by their loaders.
   s.allow_only({"map", "traversability", "viewpoints", "coverage", "selection", "subspaces", "frontier_window_m",
-                "frontier_cluster_min_cells", "local_tour_kicks", "oto", "nbvp", "gbp"});
+                "frontier_cluster_min_cells", "local_tour_kicks", "global_tour_kicks", "oto", "nbvp", "gbp"});
   if (s.has("oto")) read_oto(s.section("oto"), c.oto);
   if (s.has("map")) read_map(s.section("map"), c.map);
   if (s.has("traversability")) read_traversability(s.section("traversability"), c.traversability);
@@ -132,6 +132,7 @@ void read_section(const Section& s, planner::ExplorationConfig& c) {
   s.maybe("frontier_window_m", c.frontier_window_m);
   s.maybe("frontier_cluster_min_cells", c.frontier_cluster_min_cells);
   s.maybe("local_tour_kicks", c.local_tour_kicks);
+  s.maybe("global_tour_kicks", c.global_tour_kicks);
   validate_in(s, c);
 }
 

@@ -118,6 +118,40 @@ TEST(FrontierTracker, CellsInMatchesWindowedDetection) {
     EXPECT_EQ(tracker.cells_in(win), FullFrontierDetector().detect(map, win)) << win.min().transpose();
 }
 
+// The full detector's row pass must not change the rule's answer, also
+// where free space reaches the grid's edges (off-grid neighbours count as
+// unknown): bounds cut through the room, so the scans run off the grid.
+TEST(FullFrontierDetector, EqualsTheRuleOnEveryCellUpToTheGridEdges) {
+  const auto w = testing::room_with_door(true);
+  const Eigen::AlignedBox3d tight(Eigen::Vector3d(0.5, 0.5, -0.6), Eigen::Vector3d(12, 5, 2.5));
+  OccupancyMap map(testing::ground_map_config(tight));
+  for (const auto& p : drive_path())
+    if (tight.contains(p)) step(map, w, p);
+  const auto& g = map.grid();
+  auto by_rule = [&](const Eigen::AlignedBox3d& win) {
+    const auto lo = map.local_W(win.min()), hi = map.local_W(win.max());
+    std::vector<size_t> out;
+    for (int64_t z = std::max<int64_t>(0, lo.z()); z <= std::min(hi.z(), g.dims().z() - 1); ++z)
+      for (int64_t y = std::max<int64_t>(0, lo.y()); y <= std::min(hi.y(), g.dims().y() - 1); ++y)
+        for (int64_t x = std::max<int64_t>(0, lo.x()); x <= std::min(hi.x(), g.dims().x() - 1); ++x)
+          if (is_frontier(map, x, y, z)) out.push_back(g.index_of_local(x, y, z));
+    return out;
+  };
+  const std::vector<Eigen::AlignedBox3d> windows{
+      tight,
+      {Eigen::Vector3d(-5, -5, -5), Eigen::Vector3d(20, 20, 5)},         // beyond every edge
+      {Eigen::Vector3d(3.1, 1.4, 0.2), Eigen::Vector3d(7.3, 4.9, 1.6)},  // inside, off cell boundaries
+      {Eigen::Vector3d(11.5, -1, 0), Eigen::Vector3d(13, 6, 1)},         // one column at the +x edge
+      {Eigen::Vector3d(30, 30, 0), Eigen::Vector3d(40, 40, 2)}};         // outside the map
+  size_t found = 0;
+  for (const auto& win : windows) {
+    const auto expected = by_rule(win);
+    found += expected.size();
+    EXPECT_EQ(FullFrontierDetector().detect(map, win), expected) << win.min().transpose();
+  }
+  EXPECT_GT(found, 0u);
+}
+
 TEST(FrontierTracker, FootprintChangesAreTracked) {
   const auto w = testing::room_with_door(true);
   OccupancyMap map(map_config());

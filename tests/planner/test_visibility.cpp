@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "analytic_scans.hpp"
+#include "oto/planner/blocked_sight_cache.hpp"
+#include "oto/planner/graph_search.hpp"
 #include "oto/planner/line_of_sight.hpp"
+#include "oto/planner/traversability.hpp"
 #include "oto/planner/viewpoints.hpp"
 
 namespace oto::planner {
@@ -46,6 +49,79 @@ TEST(Viewpoints, SensorModelHonoursRangeFovAndOcclusion) {
   EXPECT_FALSE(sees(r.map, eye, wall_point, 7.5, cfg));  // beyond the coverage range
   EXPECT_FALSE(sees(r.map, eye, {4, 2, 2.9}, 15.0, cfg));  // 2 m away, 47° up: outside the FoV
   EXPECT_FALSE(sees(r.map, {2, 5, 0.75}, {12.05, 5, 1.0}, 15.0, cfg));  // behind the pillar
+}
+
+TEST(LineOfSight, FirstBlockingCellIsThePillarsNearSide) {
+  const PillarRoom r;
+  const auto b = first_blocking_cell(r.map, {2, 5, 0.75}, {10, 5, 0.75});
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(r.map.state(*b), CellState::kOccupied);
+  EXPECT_NEAR(r.map.center_W(*b).x(), 5.5, 0.3);  // the face toward the eye
+  EXPECT_FALSE(first_blocking_cell(r.map, {2, 2, 0.75}, {10, 2, 0.75}).has_value());
+}
+
+TEST(BlockedSightCache, KeepsOneCycleAndRefusesIndicesBeyond32Bits) {
+  BlockedSightCache cache;
+  cache.note(7, 9, 123);
+  EXPECT_FALSE(cache.blocker(7, 9).has_value());  // noted this cycle, found the next
+  cache.next_cycle();
+  EXPECT_EQ(cache.blocker(7, 9), std::optional<size_t>(123));
+  EXPECT_FALSE(cache.blocker(9, 7).has_value());
+  cache.next_cycle();  // not noted again: dropped
+  EXPECT_FALSE(cache.blocker(7, 9).has_value());
+  EXPECT_THROW(cache.note(size_t{1} << 32, 0, 0), std::out_of_range);
+}
+
+// Viewpoints built with the cache equal those built without, cycle after
+// cycle as the map grows. Hits are sticky in OccupancyMap, so a real blocker
+// never clears; the check that it is still occupied is tested by poisoning
+// the cache with free cells as the blockers of every line.
+TEST(BlockedSightCache, ViewpointsEqualAFreshComputation) {
+  testing::AnalyticWorld w;
+  w.add_room(0, 0, 12, 10, 3.0);
+  w.boxes.emplace_back(Eigen::Vector3d(5.5, 4.5, 0), Eigen::Vector3d(6.5, 5.5, 3.0));
+  w.boxes.emplace_back(Eigen::Vector3d(-1, -1, 3.0), Eigen::Vector3d(13, 11, 3.2));
+  OccupancyMap map(PillarRoom::config());
+  TraversabilityMap trav(map, TraversabilityMap::Config{});
+  SurfaceCoverage::Config cc;
+  cc.coverage_range_m = 12.0;
+  const SurfaceCoverage coverage(map, cc);  // nothing covered: every surface cell is a target
+  ViewpointConfig view;
+  view.horizon_size_m = 16.0;
+  const Eigen::Vector3d base(2, 5, 0);
+  auto build = [&](BlockedSightCache* c) {
+    trav.invalidate();
+    const auto floor = trav.floor_near(base + Eigen::Vector3d(0, 0, 0.3), 1.0, 0.5);
+    EXPECT_TRUE(floor.has_value());
+    const DistanceField field(trav, *floor, 60.0);
+    return build_viewpoints(trav, coverage, {}, field, base, view, c);
+  };
+  auto same = [](const LocalViewpoints& a, const LocalViewpoints& b) {
+    ASSERT_EQ(a.viewpoints.size(), b.viewpoints.size());
+    for (size_t i = 0; i < a.viewpoints.size(); ++i) {
+      EXPECT_EQ(a.viewpoints[i].floor_cell, b.viewpoints[i].floor_cell);
+      EXPECT_EQ(a.viewpoints[i].targets, b.viewpoints[i].targets);
+      EXPECT_EQ(a.viewpoints[i].gain, b.viewpoints[i].gain);
+    }
+  };
+  map.insert(testing::lidar_scan(w, {2, 5, 0.75}));
+  const LocalViewpoints fresh = build(nullptr);
+  ASSERT_FALSE(fresh.viewpoints.empty());
+
+  BlockedSightCache cache;
+  const auto free_cell = map.index_W(base + Eigen::Vector3d(0, 0, 0.75));
+  ASSERT_TRUE(free_cell && map.state(*free_cell) == CellState::kFree);
+  for (const auto& node : fresh.lattice)
+    for (const auto& t : fresh.targets) cache.note(node.floor_cell, t.cell, *free_cell);
+  cache.next_cycle();
+  same(build(&cache), fresh);
+  ASSERT_GT(cache.size_last(), 0u);  // the pillar's shadow, noted with its real blockers
+
+  for (const Eigen::Vector3d& eye : {Eigen::Vector3d(10, 5, 0.75), Eigen::Vector3d(6, 8, 0.75)}) {
+    map.insert(testing::lidar_scan(w, eye));
+    const LocalViewpoints cached = build(&cache);
+    same(cached, build(nullptr));
+  }
 }
 
 }  // namespace

@@ -77,6 +77,7 @@ TEST_F(PlannerConfigErrors, NamesTheKey) {
   EXPECT_EQ(error_of("planner:\n  traversability:\n    comfort_margin_m: 0.01\n"),
             "planner.traversability.comfort_margin_m");
   EXPECT_EQ(error_of("planner:\n  local_tour_kicks: 0\n"), "planner.local_tour_kicks");
+  EXPECT_EQ(error_of("planner:\n  global_tour_kicks: 0\n"), "planner.global_tour_kicks");
   EXPECT_EQ(error_of("planner:\n  frontier_window_m: 80\n"), "");
   EXPECT_EQ(error_of("lidar:\n  max_range_m: 10\n"), "");  // other sections are not the planner's
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "oto/planner/atsp.hpp"
+#include "oto/planner/blocked_sight_cache.hpp"
 #include "oto/planner/enclosed_region.hpp"
 #include "oto/planner/frontier.hpp"
 #include "oto/planner/frontier_inspection.hpp"
@@ -63,6 +64,12 @@ struct ExplorationConfig {
   double frontier_window_m = 60.0;    // full-map frontier detection window (TARE: rolling grid)
   int frontier_cluster_min_cells = 8;
   int local_tour_kicks = 150;         // ATSP effort per local tour (10 tours per cycle)
+  // ATSP effort for the global tour over exploring subspaces (n ~ 30-70 in
+  // the garage), of which only the first goal steers the robot. On the 8960
+  // global problems with n > 12 of garage runs (oto and tare, seed 1), 200
+  // kicks found tours as cheap as the solver's default 500 + 20 n, with the
+  // same first goal, in every one, at a sixth of the time.
+  int global_tour_kicks = 200;
   OtoConfig oto;
   // Also run TARE's full window detector each cycle, only to time it (and,
   // with selective updating, to count disagreements): it steers nothing.
@@ -109,6 +116,7 @@ class ExplorationPlanner : public Planner {
   Roadmap roadmap_;
   AtspSolver solver_;
   AtspSolver local_solver_;
+  BlockedSightCache blocked_sight_;  // across cycles; exact (see its header)
   std::mt19937_64 rng_;
   static constexpr int kGiveUpCycles = 3;
   std::unordered_map<size_t, int> seen_from_robot_;  // target cell -> cycles seen from the robot

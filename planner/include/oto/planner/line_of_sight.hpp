@@ -2,6 +2,7 @@
 // Line of sight through the robot's map (3D DDA over grid cells).
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "oto/planner/occupancy_map.hpp"
 
@@ -13,5 +14,10 @@ namespace oto::planner {
 // do not block (frontiers lie in unknown space).
 bool line_of_sight(const OccupancyMap& map, const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W,
                    int skip_end_cells = 1);
+
+// The same walk, returning the first occupied cell it meets (grid index), or
+// nullopt where line_of_sight is true.
+std::optional<size_t> first_blocking_cell(const OccupancyMap& map, const Eigen::Vector3d& a_W,
+                                          const Eigen::Vector3d& b_W, int skip_end_cells = 1);
 
 }  // namespace oto::planner

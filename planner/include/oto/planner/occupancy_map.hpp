@@ -102,6 +102,8 @@ class OccupancyMap {
     return grid_.key((p_W + shift_M_W_).cast<float>()) - grid_.first();
   }
   CellState state(size_t index) const { return static_cast<CellState>(cells_[index]); }
+  // Every cell's CellState as a byte, in grid index order (for whole-window scans).
+  const uint8_t* states() const { return cells_.data(); }
   CellState state(const Eigen::Vector3d& p_W) const;
   CellState state_local(int64_t x, int64_t y, int64_t z) const {
     return grid_.contains_local(x, y, z) ? static_cast<CellState>(cells_[grid_.index_of_local(x, y, z)])

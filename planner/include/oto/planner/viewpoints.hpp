@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "oto/planner/blocked_sight_cache.hpp"
 #include "oto/planner/graph_search.hpp"
 #include "oto/planner/surface_coverage.hpp"
 
@@ -52,10 +53,13 @@ struct LocalViewpoints {
 };
 
 // Builds the candidates around robot_base_W. robot_field: distances from the
-// robot's floor cell (bounded), used for reachability and c_l.
+// robot's floor cell (bounded), used for reachability and c_l. blocked, if
+// given, carries the blocked sight lines from cycle to cycle (one cache per
+// map and config); the result is the same with or without it.
 LocalViewpoints build_viewpoints(const TraversabilityMap& trav, const SurfaceCoverage& coverage,
                                  const std::vector<size_t>& frontier_cells, const DistanceField& robot_field,
-                                 const Eigen::Vector3d& robot_base_W, const ViewpointConfig& config);
+                                 const Eigen::Vector3d& robot_base_W, const ViewpointConfig& config,
+                                 BlockedSightCache* blocked = nullptr);
 
 // Whether a target at p_W is seen from a sensor at eye_W (range, FoV, LoS).
 bool sees(const OccupancyMap& map, const Eigen::Vector3d& eye_W, const Eigen::Vector3d& p_W,
