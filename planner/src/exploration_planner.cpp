@@ -56,7 +56,8 @@ void ExplorationConfig::validate() const {
   if (!(frontier_window_m > 0.0)) throw std::invalid_argument("frontier_window_m: must be > 0");
   if (frontier_cluster_min_cells < 1) throw std::invalid_argument("frontier_cluster_min_cells: must be >= 1");
   if (local_tour_kicks < 1) throw std::invalid_argument("local_tour_kicks: must be >= 1");
-  if (global_tour_kicks < 1) throw std::invalid_argument("global_tour_kicks: must be >= 1");
+  if (global_tour_kicks < 1 && global_tour_kicks != -1)
+    throw std::invalid_argument("global_tour_kicks: must be >= 1, or -1 for the solver's default (500 + 20 n)");
 }
 
 ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Pose2_5& start)

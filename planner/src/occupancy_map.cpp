@@ -120,6 +120,12 @@ void OccupancyMap::Config::validate() const {
     throw std::invalid_argument("bounds_W: must be a non-empty box");
   const Eigen::Vector3d cells = bounds_W.sizes() / resolution_m;
   if (cells.prod() > 4e8) throw std::invalid_argument("bounds_W: dense grid would exceed 4e8 cells");
+  // Rays (up to max range beyond the bounds) stay clear of OctoMap's 16-bit
+  // key range edge, where its keys wrap and the dense ray walk would not.
+  const double reach = std::max(bounds_W.min().cwiseAbs().maxCoeff(), bounds_W.max().cwiseAbs().maxCoeff()) +
+                       max_range_m + 4.0 * resolution_m;
+  if (!(reach < 32000.0 * resolution_m))
+    throw std::invalid_argument("bounds_W: must lie within 32000 x resolution_m - max_range_m of the origin");
 }
 
 double OccupancyMap::z_shift_for_ground(double ground_z_W, double resolution_m) {

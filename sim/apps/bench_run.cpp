@@ -231,7 +231,8 @@ class Bench {
   // The next trial to start: oto's in queue order; then, method by method,
   // the world where oto explored longest first (the cap's source, known once
   // the world is released), so the bench does not end on one long trial
-  // running alone. Ties and uncapped worlds keep the queue's order.
+  // running alone. Worlds without a cap (sharded runs) come after those with
+  // one; ties keep the queue's order.
   std::vector<TrialKey>::iterator next_ready() {
     auto best = queue_.end();
     std::pair<size_t, double> best_rank;

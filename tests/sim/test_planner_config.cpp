@@ -78,6 +78,8 @@ TEST_F(PlannerConfigErrors, NamesTheKey) {
             "planner.traversability.comfort_margin_m");
   EXPECT_EQ(error_of("planner:\n  local_tour_kicks: 0\n"), "planner.local_tour_kicks");
   EXPECT_EQ(error_of("planner:\n  global_tour_kicks: 0\n"), "planner.global_tour_kicks");
+  EXPECT_EQ(error_of("planner:\n  global_tour_kicks: -2\n"), "planner.global_tour_kicks");
+  EXPECT_EQ(error_of("planner:\n  global_tour_kicks: -1\n"), "");  // the solver's own default
   EXPECT_EQ(error_of("planner:\n  frontier_window_m: 80\n"), "");
   EXPECT_EQ(error_of("lidar:\n  max_range_m: 10\n"), "");  // other sections are not the planner's
 }

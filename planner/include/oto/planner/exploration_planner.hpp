@@ -68,7 +68,9 @@ struct ExplorationConfig {
   // the garage), of which only the first goal steers the robot. On the 8960
   // global problems with n > 12 of garage runs (oto and tare, seed 1), 200
   // kicks found tours as cheap as the solver's default 500 + 20 n, with the
-  // same first goal, in every one, at a sixth of the time.
+  // same first goal, in every one, at a sixth of the time (other seeds do
+  // meet tours it orders differently: 4 of 60 garage trials took another
+  // route in session 18's bench). -1: the solver's default.
   int global_tour_kicks = 200;
   OtoConfig oto;
   // Also run TARE's full window detector each cycle, only to time it (and,
