@@ -280,13 +280,23 @@ void OccupancyMap::fuse(const octomap::Pointcloud& cloud, const octomap::point3d
   const octomap::key_type key_zero = keys_->coordToKey(0.0);
   const Eigen::Matrix<int64_t, 3, 1> first = grid_.first();
   const Eigen::Matrix<int64_t, 3, 1> dims = grid_.dims();
+  DenseFrame frame;
+  for (int a = 0; a < 3; ++a) {
+    frame.offset[a] = int64_t{key_zero} + first[a];
+    frame.dims[a] = dims[a];
+  }
+  frame.stride[0] = 1;
+  frame.stride[1] = dims.x();
+  frame.stride[2] = dims.x() * dims.y();
   // Dense index of a key, or -1 outside the grid.
-  auto dense = [&](const octomap::OcTreeKey& k) -> int64_t {
-    const int64_t x = int64_t{k[0]} - key_zero - first.x();
-    const int64_t y = int64_t{k[1]} - key_zero - first.y();
-    const int64_t z = int64_t{k[2]} - key_zero - first.z();
-    if (x < 0 || y < 0 || z < 0 || x >= dims.x() || y >= dims.y() || z >= dims.z()) return -1;
-    return (z * dims.y() + y) * dims.x() + x;
+  auto dense = [&frame](const octomap::OcTreeKey& k) -> int64_t {
+    int64_t index = 0;
+    for (int a = 0; a < 3; ++a) {
+      const int64_t l = int64_t{k[a]} - frame.offset[a];
+      if (l < 0 || l >= frame.dims[a]) return -1;
+      index += l * frame.stride[a];
+    }
+    return index;
   };
   // Sets the flag; true if it was not set yet in this generation.
   auto mark = [&](int64_t i, uint32_t flag) {
@@ -303,14 +313,6 @@ void OccupancyMap::fuse(const octomap::Pointcloud& cloud, const octomap::point3d
   auto add_free = [&](int64_t i) {
     if (mark(i, InsertScratch::kFree)) s.free.push_back(static_cast<size_t>(i));
   };
-  DenseFrame frame;
-  for (int a = 0; a < 3; ++a) {
-    frame.offset[a] = int64_t{key_zero} + first[a];
-    frame.dims[a] = dims[a];
-  }
-  frame.stride[0] = 1;
-  frame.stride[1] = dims.x();
-  frame.stride[2] = dims.x() * dims.y();
 
   // Discretize: one endpoint per key, at the key's voxel centre.
   s.endpoints.clear();
