@@ -40,41 +40,35 @@ std::optional<GridPath> PathSearch::astar(size_t start, size_t goal, size_t max_
   const auto& map = trav_.map();
   const size_t n_cells = map.grid().size();
   if (n_cells >= std::numeric_limits<uint32_t>::max()) throw std::length_error("PathSearch: grid too large");
-  if (g_.size() != n_cells) {
-    g_.assign(n_cells, 0.0);
-    parent_.assign(n_cells, 0);
-    stamp_.assign(n_cells, 0);
+  if (nodes_.size() != n_cells) {
+    nodes_.assign(n_cells, Node{0.0, 0, 0});
     generation_ = 0;
   }
   if (++generation_ == 0) {  // wrapped: clear the stamps once
-    std::fill(stamp_.begin(), stamp_.end(), 0);
+    for (Node& node : nodes_) node.stamp = 0;
     generation_ = 1;
   }
-  auto seen = [&](size_t c) { return stamp_[c] == generation_; };
   ++searches_;
   const Eigen::Vector3d goal_W = map.center_W(goal);
-  stamp_[start] = generation_;
-  g_[start] = 0.0;
-  parent_[start] = static_cast<uint32_t>(start);
+  nodes_[start] = {0.0, static_cast<uint32_t>(start), generation_};
   Heap open;
   open.push({heuristic_weight * (map.center_W(start) - goal_W).norm(), 0.0, start});
   size_t expansions = 0;
   while (!open.empty() && expansions < max_expansions) {
     const Open cur = open.top();
     open.pop();
-    if (cur.g > g_[cur.cell]) continue;  // stale entry
+    if (cur.g > nodes_[cur.cell].g) continue;  // stale entry
     if (cur.cell == goal)
-      return unwind(map, [&](size_t c) { return static_cast<size_t>(parent_[c]); }, start, goal, cur.g);
+      return unwind(map, [&](size_t c) { return static_cast<size_t>(nodes_[c].parent); }, start, goal, cur.g);
     ++expansions;
     ++expansions_;
     const double penalty_here = trav_.proximity_penalty(cur.cell);
     trav_.for_each_neighbour_local(cur.cell, [&](size_t n, double step_m, int64_t x, int64_t y, int64_t z) {
       // step_cost(cur.cell, n, step_m), with the current cell's penalty looked up once.
       const double ng = cur.g + step_m * (1.0 + 0.5 * (penalty_here + trav_.proximity_penalty(n)));
-      if (seen(n) && g_[n] <= ng) return;
-      stamp_[n] = generation_;
-      g_[n] = ng;
-      parent_[n] = static_cast<uint32_t>(cur.cell);
+      Node& node = nodes_[n];
+      if (node.stamp == generation_ && node.g <= ng) return;
+      node = {ng, static_cast<uint32_t>(cur.cell), generation_};
       open.push({ng + heuristic_weight * (map.center_W_of_local(x, y, z) - goal_W).norm(), ng, n});
     });
   }

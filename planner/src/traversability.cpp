@@ -162,8 +162,6 @@ uint8_t TraversabilityMap::compute_code(size_t cell) const {
   return clearance > 0.0 ? static_cast<uint8_t>(2 + std::lround(100.0 * clearance)) : 1;
 }
 
-bool TraversabilityMap::is_traversable(size_t cell) const { return cached(cell) >= 2; }
-
 double TraversabilityMap::clearance_m(size_t cell) const {
   const uint8_t c = cached(cell);
   return c >= 2 ? 0.01 * (c - 2) : 0.0;

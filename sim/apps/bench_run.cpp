@@ -270,6 +270,7 @@ class Bench {
     if (key.method != kCapMethod && state_.at(key.world).cap)
       argv.insert(argv.end(), {"--config", cap_file(opt_.out, key.world).string()});
     argv.insert(argv.end(), spec_.explore_args.begin(), spec_.explore_args.end());
+    if (!renders_seed(spec_, key.seed)) argv.push_back("--no-render");
 
     remove_staging(opt_.out, key);
     const fs::path log = log_file(opt_.out, key);

@@ -125,6 +125,26 @@ std::vector<TrialKey> all_trials(const BenchSpec& spec) {
   return keys;
 }
 
+Renders parse_renders(const std::string& text) {
+  if (text == "first") return Renders::kFirstSeed;
+  if (text == "all") return Renders::kAll;
+  if (text == "none") return Renders::kNone;
+  throw UsageError("--renders: '" + text + "' is not first, all or none");
+}
+
+std::string renders_name(Renders r) {
+  switch (r) {
+    case Renders::kFirstSeed: return "first";
+    case Renders::kAll: return "all";
+    case Renders::kNone: return "none";
+  }
+  return "first";
+}
+
+bool renders_seed(const BenchSpec& spec, uint64_t seed) {
+  return spec.renders == Renders::kAll || (spec.renders == Renders::kFirstSeed && seed == spec.seed_base);
+}
+
 bool in_shard(size_t index, const Shard& shard) {
   return static_cast<int>(index % static_cast<size_t>(shard.count)) == shard.index - 1;
 }
@@ -138,7 +158,8 @@ void write_manifest(const fs::path& out, const BenchSpec& spec) {
                      ",\n  \"seed_base\": " + std::to_string(spec.seed_base) +
                      ",\n  \"cap_factor\": " + fixed(spec.cap_factor, 6) +
                      ",\n  \"configs\": " + json_list(spec.configs) +
-                     ",\n  \"explore_args\": " + json_list(spec.explore_args);
+                     ",\n  \"explore_args\": " + json_list(spec.explore_args) +
+                     ",\n  \"renders\": \"" + renders_name(spec.renders) + "\"";
   if (spec.shard)
     text += ",\n  \"shard\": [" + std::to_string(spec.shard->index) + ", " +
             std::to_string(spec.shard->count) + "]";
@@ -164,6 +185,16 @@ std::optional<BenchSpec> read_manifest(const fs::path& out) {
   spec.trials = static_cast<int>(trials->number());
   spec.seed_base = static_cast<uint64_t>(base->number());
   spec.cap_factor = factor->number();
+  // Benches from before the key rendered every trial.
+  spec.renders = Renders::kAll;
+  if (const Json* renders = j.find("renders")) {
+    if (!renders->is_string()) throw InputError(file.string() + ": key 'renders' is not a string");
+    try {
+      spec.renders = parse_renders(renders->string());
+    } catch (const UsageError&) {
+      throw InputError(file.string() + ": key 'renders' is not first, all or none");
+    }
+  }
   if (const Json* shard = j.find("shard")) {
     if (!shard->is_array() || shard->items().size() != 2 || !shard->items()[0].is_number() ||
         !shard->items()[1].is_number())

@@ -25,6 +25,13 @@ struct Shard {
   int count = 1;  // N
 };
 
+// Which trials write their PNG renders (oto_explore without --no-render).
+// The figures use each world and method's first seed only, and a render
+// takes seconds (OSMesa, a few hundred MB), so by default only those render.
+enum class Renders { kFirstSeed, kAll, kNone };
+Renders parse_renders(const std::string& text);  // "first", "all", "none"; UsageError otherwise
+std::string renders_name(Renders r);
+
 struct BenchSpec {
   std::vector<std::string> worlds;   // as given
   std::vector<std::string> methods;  // as given
@@ -34,7 +41,11 @@ struct BenchSpec {
   std::vector<std::string> configs;       // absolute paths, passed to every run
   std::vector<std::string> explore_args;  // passed to every run
   std::optional<Shard> shard;             // the part of the trials this folder runs
+  Renders renders = Renders::kFirstSeed;
 };
+
+// Whether the trial of this seed renders.
+bool renders_seed(const BenchSpec& spec, uint64_t seed);
 
 struct World {
   std::string name;  // folder name

@@ -47,14 +47,16 @@ using apps::UsageError;
 const char* kUsage =
     "usage: oto_bench --worlds W,... --methods M,... --trials N --out DIR [--jobs N] [--resume]\n"
     "                 [--shard K/N] [--cap-factor F] [--caps-from DIR]... [--config FILE.yaml]...\n"
-    "                 [--oto-explore PATH] [--seed-base S] [--no-render] [--cache-dir DIR]\n"
-    "                 [--explore-arg ARG]... [--no-plots] [--repo DIR]\n"
+    "                 [--oto-explore PATH] [--seed-base S] [--renders first|all|none] [--no-render]\n"
+    "                 [--cache-dir DIR] [--explore-arg ARG]... [--no-plots] [--repo DIR]\n"
     "       oto_bench merge --out DIR SHARD_DIR... [--no-plots] [--repo DIR]\n"
     "       oto_bench report --out DIR [--oracle-from DIR] [--no-plots] [--repo DIR]\n"
     "       oto_bench baseline --out DIR > FILE.json\n"
     "       oto_bench check --out DIR --baseline FILE.json [--min-coverage C] [--tolerance T]\n"
     "worlds: names (worlds/NAME.yaml) or paths; methods: any oto_explore accepts, or\n"
-    "method:NAME for --method method --config configs/NAME.yaml (or configs/ablation/NAME.yaml)\n";
+    "method:NAME for --method method --config configs/NAME.yaml (or configs/ablation/NAME.yaml)\n"
+    "renders: PNGs of each world and method's first seed (the figures' ones, default), every\n"
+    "trial's, or none (--no-render)\n";
 
 struct Args {
   std::string command = "run";
@@ -63,6 +65,7 @@ struct Args {
   std::optional<uint64_t> seed_base;
   std::optional<double> cap_factor;
   std::optional<Shard> shard;
+  std::optional<Renders> renders;
   std::vector<std::string> configs, explore_args;
   std::vector<fs::path> caps_from, shards;
   int jobs = 1;
@@ -213,8 +216,10 @@ Args parse(int argc, char** argv) {
       a.caps_from.emplace_back(value());
     } else if (flag == "--oto-explore") {
       a.oto_explore = value();
+    } else if (flag == "--renders") {
+      a.renders = parse_renders(value());
     } else if (flag == "--no-render") {
-      a.explore_args.push_back("--no-render");
+      a.renders = Renders::kNone;
     } else if (flag == "--cache-dir") {
       a.explore_args.insert(a.explore_args.end(), {"--cache-dir", fs::absolute(value()).string()});
     } else if (flag == "--explore-arg") {
@@ -281,6 +286,7 @@ BenchSpec make_spec(const Args& a) {
     }
   }
   if (!a.explore_args.empty() || !manifest) spec.explore_args = a.explore_args;
+  if (a.renders) spec.renders = *a.renders;
   return spec;
 }
 

@@ -8,6 +8,7 @@
 # scripts/collect_results.sh makes of a bench remakes its report.
 # With --cap-factor 0.5 tare hits the cap: ">" in table.md, and the sharded
 # bench (which cannot know the cap) leaves tare out at merge until --resume.
+# By default only the first seed renders.
 #   tests/cli/bench.sh BUILD_BIN_DIR SOURCE_DIR
 set -uo pipefail
 BENCH="$1/oto_bench"
@@ -124,6 +125,13 @@ fi
 [[ $(tail -n +2 "$T/all/table.csv" | wc -l) -eq 4 ]] || fail "table.csv should have 4 rows: $(cat "$T/all/table.csv")"
 grep -q "## Against the oracle" "$T/all/table.md" && grep -q "^| mini | nbvp | [0-9.]* | [0-9.]* |$" "$T/all/table.md" \
   && echo "ok   nbvp, gbp, oracle: in the table, as multiples of the oracle" || fail "no oracle section for nbvp in table.md"
+
+# Renders by default only for each world and method's first seed (what the figures use).
+"$BENCH" --worlds mini --methods tare --trials 2 --seed-base 3 --cache-dir "$T/cache" --no-plots \
+  --out "$T/renders" > "$T/renders.log" 2>&1 || fail "bench with renders: exit $?"
+[[ -s "$T/renders/mini/tare/seed-3/trajectory.png" && ! -e "$T/renders/mini/tare/seed-4/trajectory.png" ]] \
+  && grep -q '"renders": "first"' "$T/renders/bench.json" \
+  && echo "ok   renders: the first seed only" || fail "renders: want seed-3 rendered and seed-4 not"
 
 [[ $fails -eq 0 ]] && echo "bench: whole = shards merged = killed + resumed; cap applied" || echo "$fails failures"
 exit $((fails > 0))

@@ -39,6 +39,7 @@ expect_fail shard_text "--shard" "${OK[@]}" --shard a/b
 expect_fail shard_n_zero "--shard" "${OK[@]}" --shard 1/0
 expect_fail cap_factor_zero "--cap-factor" "${OK[@]}" --cap-factor 0
 expect_fail seed_base_text "--seed-base" "${OK[@]}" --seed-base x
+expect_fail renders_unknown "--renders" "${OK[@]}" --renders some
 expect_fail missing_config "--config" "${OK[@]}" --config "$T/absent.yaml"
 expect_fail bad_explore "--oto-explore" "${OK[@]}" --oto-explore "$T/absent"
 expect_fail unknown_flag "--speed" "${OK[@]}" --speed 3

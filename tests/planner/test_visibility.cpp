@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <optional>
+#include <random>
+
 #include "analytic_scans.hpp"
 #include "oto/planner/blocked_sight_cache.hpp"
 #include "oto/planner/graph_search.hpp"
@@ -58,6 +62,60 @@ TEST(LineOfSight, FirstBlockingCellIsThePillarsNearSide) {
   EXPECT_EQ(r.map.state(*b), CellState::kOccupied);
   EXPECT_NEAR(r.map.center_W(*b).x(), 5.5, 0.3);  // the face toward the eye
   EXPECT_FALSE(first_blocking_cell(r.map, {2, 2, 0.75}, {10, 2, 0.75}).has_value());
+}
+
+// The walk as first written: each cell looked up by its coordinates. The
+// planner's walk keeps the dense index as it goes; it must agree everywhere,
+// also on lines that leave the grid and come back into it.
+std::optional<size_t> first_blocking_cell_by_coordinates(const OccupancyMap& map, const Eigen::Vector3d& a_W,
+                                                         const Eigen::Vector3d& b_W, int skip_end_cells) {
+  const double res = map.resolution_m();
+  auto cell = map.local_W(a_W);
+  const auto goal = map.local_W(b_W);
+  const Eigen::Vector3d corner_W = map.center_W(0) - Eigen::Vector3d::Constant(0.5 * res);
+  const Eigen::Vector3d a = (a_W - corner_W) / res, d = (b_W - corner_W) / res - a;
+  int64_t step[3];
+  double t_max[3], t_delta[3];
+  for (int k = 0; k < 3; ++k) {
+    step[k] = d[k] > 0 ? 1 : (d[k] < 0 ? -1 : 0);
+    if (step[k] == 0) {
+      t_max[k] = t_delta[k] = INFINITY;
+      continue;
+    }
+    t_max[k] = ((step[k] > 0 ? std::floor(a[k]) + 1.0 : std::floor(a[k])) - a[k]) / d[k];
+    t_delta[k] = 1.0 / std::abs(d[k]);
+  }
+  const int64_t max_steps = (goal - cell).cwiseAbs().sum() + 3;
+  for (int64_t i = 0; i < max_steps; ++i) {
+    if ((cell - goal).cwiseAbs().maxCoeff() <= skip_end_cells) return std::nullopt;
+    if (map.state_local(cell.x(), cell.y(), cell.z()) == CellState::kOccupied)
+      return map.grid().index_of_local(cell.x(), cell.y(), cell.z());
+    const int k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    if (t_max[k] > 1.0) return std::nullopt;
+    cell[k] += step[k];
+    t_max[k] += t_delta[k];
+  }
+  return std::nullopt;
+}
+
+TEST(LineOfSight, FirstBlockingCellEqualsTheWalkByCoordinatesAlsoAcrossTheGridEdge) {
+  const PillarRoom r;  // grid over [-2, 14] x [-2, 12] x [-1, 4]
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> x(-6.0, 18.0), y(-6.0, 16.0), z(-3.0, 6.0);
+  int blocked = 0, outside_ends = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Eigen::Vector3d a(x(rng), y(rng), z(rng)), b(x(rng), y(rng), z(rng));
+    outside_ends += !r.map.index_W(a) || !r.map.index_W(b);
+    for (const int skip : {0, 1}) {
+      const auto want = first_blocking_cell_by_coordinates(r.map, a, b, skip);
+      ASSERT_EQ(first_blocking_cell(r.map, a, b, skip), want) << "line " << i << ", skip " << skip;
+      blocked += want.has_value();
+    }
+  }
+  // Both kinds of lines were tried: blocked and clear, with ends off the grid.
+  EXPECT_GT(blocked, 4000);
+  EXPECT_LT(blocked, 36000);
+  EXPECT_GT(outside_ends, 5000);
 }
 
 TEST(BlockedSightCache, KeepsOneCycleAndRefusesIndicesBeyond32Bits) {

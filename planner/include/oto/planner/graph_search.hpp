@@ -35,9 +35,14 @@ class PathSearch {
 
  private:
   const TraversabilityMap& trav_;
-  std::vector<double> g_;
-  std::vector<uint32_t> parent_;
-  std::vector<uint32_t> stamp_;
+  // What a search knows of a cell, kept together: the grid is large and the
+  // search touches cells all over it, so one cache line per cell, not three.
+  struct Node {
+    double g;         // path cost from the start
+    uint32_t parent;  // cell index
+    uint32_t stamp;   // the search (generation) that wrote g and parent
+  };
+  std::vector<Node> nodes_;
   uint32_t generation_ = 0;
   size_t searches_ = 0, expansions_ = 0;
 };

@@ -58,7 +58,8 @@ class TraversabilityMap {
 
   const OccupancyMap& map() const { return map_; }
   bool is_floor(size_t cell) const;
-  bool is_traversable(size_t cell) const;
+  // Inline: the searches' inner loops ask it for every neighbour.
+  bool is_traversable(size_t cell) const { return cached(cell) >= 2; }
   // Distance from the column centre to the nearest obstacle at body height,
   // capped at the comfort clearance; 0 for cells that are not traversable.
   double clearance_m(size_t cell) const;
