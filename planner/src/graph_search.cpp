@@ -59,7 +59,8 @@ std::optional<GridPath> PathSearch::astar(size_t start, size_t goal, size_t max_
     open.pop();
     if (cur.g > nodes_[cur.cell].g) continue;  // stale entry
     if (cur.cell == goal)
-      return unwind(map, [&](size_t c) { return static_cast<size_t>(nodes_[c].parent); }, start, goal, cur.g);
+      return unwind(
+          map, [&](size_t c) { return static_cast<size_t>(nodes_[c].parent); }, start, goal, cur.g);
     ++expansions;
     ++expansions_;
     const double penalty_here = trav_.proximity_penalty(cur.cell);

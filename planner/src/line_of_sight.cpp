@@ -33,11 +33,12 @@ std::optional<size_t> first_blocking_cell(const OccupancyMap& map, const Eigen::
   const auto& dims = map.grid().dims();
   const int64_t stride[3] = {1, dims.x(), dims.x() * dims.y()};
   const uint8_t* states = map.states();
+  auto inside = [&](int k) { return cell[k] >= 0 && cell[k] < dims[k]; };
   int64_t index = 0;
   int outside_axes = 0;
   for (int k = 0; k < 3; ++k) {
     index += cell[k] * stride[k];
-    outside_axes += cell[k] >= 0 && cell[k] < dims[k] ? 0 : 1;
+    outside_axes += inside(k) ? 0 : 1;
   }
   for (int64_t i = 0; i < max_steps; ++i) {
     const bool near_end = std::abs(cell.x() - goal.x()) <= skip_end_cells &&
@@ -48,11 +49,10 @@ std::optional<size_t> first_blocking_cell(const OccupancyMap& map, const Eigen::
       return static_cast<size_t>(index);
     int k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
     if (t_max[k] > 1.0) return std::nullopt;  // passed b without reaching its neighbourhood (rounding)
-    const bool was_inside = cell[k] >= 0 && cell[k] < dims[k];
+    outside_axes -= inside(k) ? 0 : 1;
     cell[k] += step[k];
     index += step[k] * stride[k];
-    const bool now_inside = cell[k] >= 0 && cell[k] < dims[k];
-    outside_axes += (was_inside ? 1 : 0) - (now_inside ? 1 : 0);
+    outside_axes += inside(k) ? 0 : 1;
     t_max[k] += t_delta[k];
   }
   return std::nullopt;

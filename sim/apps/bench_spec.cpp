@@ -142,7 +142,8 @@ std::string renders_name(Renders r) {
 }
 
 bool renders_seed(const BenchSpec& spec, uint64_t seed) {
-  return spec.renders == Renders::kAll || (spec.renders == Renders::kFirstSeed && seed == spec.seed_base);
+  return spec.renders == Renders::kAll ||
+         (spec.renders == Renders::kFirstSeed && seed == spec.seed_base);
 }
 
 bool in_shard(size_t index, const Shard& shard) {
@@ -185,8 +186,8 @@ std::optional<BenchSpec> read_manifest(const fs::path& out) {
   spec.trials = static_cast<int>(trials->number());
   spec.seed_base = static_cast<uint64_t>(base->number());
   spec.cap_factor = factor->number();
-  // Benches from before the key rendered every trial.
-  spec.renders = Renders::kAll;
+  // Benches from before the key: every trial rendered, or none with
+  // --no-render among the arguments passed on (now this key's "none").
   if (const Json* renders = j.find("renders")) {
     if (!renders->is_string()) throw InputError(file.string() + ": key 'renders' is not a string");
     try {
@@ -194,6 +195,11 @@ std::optional<BenchSpec> read_manifest(const fs::path& out) {
     } catch (const UsageError&) {
       throw InputError(file.string() + ": key 'renders' is not first, all or none");
     }
+  } else {
+    auto& args = spec.explore_args;
+    const auto kept_end = std::remove(args.begin(), args.end(), std::string("--no-render"));
+    spec.renders = kept_end == args.end() ? Renders::kAll : Renders::kNone;
+    args.erase(kept_end, args.end());
   }
   if (const Json* shard = j.find("shard")) {
     if (!shard->is_array() || shard->items().size() != 2 || !shard->items()[0].is_number() ||

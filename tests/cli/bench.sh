@@ -129,9 +129,23 @@ grep -q "## Against the oracle" "$T/all/table.md" && grep -q "^| mini | nbvp | [
 # Renders by default only for each world and method's first seed (what the figures use).
 "$BENCH" --worlds mini --methods tare --trials 2 --seed-base 3 --cache-dir "$T/cache" --no-plots \
   --out "$T/renders" > "$T/renders.log" 2>&1 || fail "bench with renders: exit $?"
-[[ -s "$T/renders/mini/tare/seed-3/trajectory.png" && ! -e "$T/renders/mini/tare/seed-4/trajectory.png" ]] \
-  && grep -q '"renders": "first"' "$T/renders/bench.json" \
+[[ -s "$T/renders/mini/tare/seed-3/trajectory.png" && -f "$T/renders/mini/tare/seed-4/summary.json" \
+  && ! -e "$T/renders/mini/tare/seed-4/trajectory.png" ]] && grep -q '"renders": "first"' "$T/renders/bench.json" \
   && echo "ok   renders: the first seed only" || fail "renders: want seed-3 rendered and seed-4 not"
+# A manifest from before the key, of a bench run with --no-render: read as
+# "none"; --resume --renders all overrides it for the trial run again.
+/usr/bin/python3 - "$T/renders/bench.json" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1]))
+del m["renders"]
+m["explore_args"].append("--no-render")
+json.dump(m, open(sys.argv[1], "w"))
+PY
+rm -rf "$T/renders/mini/tare/seed-4"
+"$BENCH" --resume --renders all --out "$T/renders" --no-plots > "$T/renders2.log" 2>&1 || fail "resume with --renders all: exit $?"
+[[ -s "$T/renders/mini/tare/seed-4/trajectory.png" ]] && grep -q '"renders": "all"' "$T/renders/bench.json" \
+  && ! grep -q -- '"--no-render"' "$T/renders/bench.json" \
+  && echo "ok   renders: an old --no-render manifest, overridden on resume" || fail "renders: resume of an old manifest"
 
 [[ $fails -eq 0 ]] && echo "bench: whole = shards merged = killed + resumed; cap applied" || echo "$fails failures"
 exit $((fails > 0))

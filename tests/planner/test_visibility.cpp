@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -66,7 +67,7 @@ TEST(LineOfSight, FirstBlockingCellIsThePillarsNearSide) {
 
 // The walk as first written: each cell looked up by its coordinates. The
 // planner's walk keeps the dense index as it goes; it must agree everywhere,
-// also on lines that leave the grid and come back into it.
+// also on lines that start or end off the grid.
 std::optional<size_t> first_blocking_cell_by_coordinates(const OccupancyMap& map, const Eigen::Vector3d& a_W,
                                                          const Eigen::Vector3d& b_W, int skip_end_cells) {
   const double res = map.resolution_m();
@@ -98,17 +99,51 @@ std::optional<size_t> first_blocking_cell_by_coordinates(const OccupancyMap& map
   return std::nullopt;
 }
 
-TEST(LineOfSight, FirstBlockingCellEqualsTheWalkByCoordinatesAlsoAcrossTheGridEdge) {
-  const PillarRoom r;  // grid over [-2, 14] x [-2, 12] x [-1, 4]
+// A room whose walls, floor and ceiling lie in the grid's outermost cells,
+// so that a walk that got the grid's edge wrong would meet occupied cells.
+struct EdgeRoom {
+  OccupancyMap map;
+  EdgeRoom() : map(config()) {
+    testing::AnalyticWorld w;
+    w.add_room(0.15, 0.15, 11.85, 9.85, 3.0);
+    w.boxes.emplace_back(Eigen::Vector3d(-1, -1, 2.75), Eigen::Vector3d(13, 11, 3.2));
+    map.insert(testing::lidar_scan(w, {2, 5, 0.75}));
+    map.insert(testing::lidar_scan(w, {10, 5, 0.75}));
+  }
+  static OccupancyMap::Config config() {
+    OccupancyMap::Config c;
+    c.bounds_W = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, -0.1), Eigen::Vector3d(11.9, 9.8, 2.8));
+    c.z_shift_m = OccupancyMap::z_shift_for_ground(0.0, c.resolution_m);
+    return c;
+  }
+  // Occupied cells on the grid's faces: {x = 0, x = last, y = 0, y = last, z = 0, z = last}.
+  std::array<int, 6> occupied_on_faces() const {
+    std::array<int, 6> n{};
+    const auto& dims = map.grid().dims();
+    for (size_t i = 0; i < map.grid().size(); ++i) {
+      if (map.states()[i] != static_cast<uint8_t>(CellState::kOccupied)) continue;
+      const auto l = map.grid().local(i);
+      for (int k = 0; k < 3; ++k) {
+        n[2 * k] += l[k] == 0;
+        n[2 * k + 1] += l[k] == dims[k] - 1;
+      }
+    }
+    return n;
+  }
+};
+
+// Random lines, many with an end off the grid, through a map: the same answer both ways.
+void expect_walks_agree(const OccupancyMap& map, const Eigen::AlignedBox3d& ends_W) {
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> x(-6.0, 18.0), y(-6.0, 16.0), z(-3.0, 6.0);
+  std::uniform_real_distribution<double> x(ends_W.min().x(), ends_W.max().x()),
+      y(ends_W.min().y(), ends_W.max().y()), z(ends_W.min().z(), ends_W.max().z());
   int blocked = 0, outside_ends = 0;
   for (int i = 0; i < 20000; ++i) {
     const Eigen::Vector3d a(x(rng), y(rng), z(rng)), b(x(rng), y(rng), z(rng));
-    outside_ends += !r.map.index_W(a) || !r.map.index_W(b);
+    outside_ends += !map.index_W(a) || !map.index_W(b);
     for (const int skip : {0, 1}) {
-      const auto want = first_blocking_cell_by_coordinates(r.map, a, b, skip);
-      ASSERT_EQ(first_blocking_cell(r.map, a, b, skip), want) << "line " << i << ", skip " << skip;
+      const auto want = first_blocking_cell_by_coordinates(map, a, b, skip);
+      ASSERT_EQ(first_blocking_cell(map, a, b, skip), want) << "line " << i << ", skip " << skip;
       blocked += want.has_value();
     }
   }
@@ -116,6 +151,14 @@ TEST(LineOfSight, FirstBlockingCellEqualsTheWalkByCoordinatesAlsoAcrossTheGridEd
   EXPECT_GT(blocked, 4000);
   EXPECT_LT(blocked, 36000);
   EXPECT_GT(outside_ends, 5000);
+}
+
+TEST(LineOfSight, FirstBlockingCellEqualsTheWalkByCoordinates) {
+  const PillarRoom pillar;  // grid over [-2, 14] x [-2, 12] x [-1, 4]
+  expect_walks_agree(pillar.map, {Eigen::Vector3d(-6, -6, -3), Eigen::Vector3d(18, 16, 6)});
+  const EdgeRoom edge;
+  for (const int n : edge.occupied_on_faces()) EXPECT_GT(n, 0);
+  expect_walks_agree(edge.map, {Eigen::Vector3d(-4, -4, -2), Eigen::Vector3d(16, 14, 5)});
 }
 
 TEST(BlockedSightCache, KeepsOneCycleAndRefusesIndicesBeyond32Bits) {

@@ -35,8 +35,8 @@ class PathSearch {
 
  private:
   const TraversabilityMap& trav_;
-  // What a search knows of a cell, kept together: the grid is large and the
-  // search touches cells all over it, so one cache line per cell, not three.
+  // What a search knows of a cell, in one record rather than three arrays:
+  // the grid is large and a search touches cells all over it.
   struct Node {
     double g;         // path cost from the start
     uint32_t parent;  // cell index
