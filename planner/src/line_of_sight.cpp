@@ -1,5 +1,7 @@
 #include "oto/planner/line_of_sight.hpp"
 
+#include "dense_cursor.hpp"
+
 #include <cmath>
 #include <cstdlib>
 
@@ -8,7 +10,7 @@ namespace oto::planner {
 std::optional<size_t> first_blocking_cell(const OccupancyMap& map, const Eigen::Vector3d& a_W,
                                           const Eigen::Vector3d& b_W, int skip_end_cells) {
   const double res = map.resolution_m();
-  auto cell = map.local_W(a_W);
+  const auto cell = map.local_W(a_W);
   const auto goal = map.local_W(b_W);
   // Positions in cell units from the corner of local cell (0, 0, 0).
   const Eigen::Vector3d corner_W = map.center_W(0) - Eigen::Vector3d::Constant(0.5 * res);
@@ -28,31 +30,20 @@ std::optional<size_t> first_blocking_cell(const OccupancyMap& map, const Eigen::
   }
   const int64_t max_steps = std::abs(goal.x() - cell.x()) + std::abs(goal.y() - cell.y()) +
                             std::abs(goal.z() - cell.z()) + 3;
-  // The cell's dense index and whether it is in the grid follow the walk one
-  // axis step at a time (the index is only read while it is in the grid).
-  const auto& dims = map.grid().dims();
-  const int64_t stride[3] = {1, dims.x(), dims.x() * dims.y()};
+  const int64_t start[3] = {cell.x(), cell.y(), cell.z()};
+  const int64_t dims[3] = {map.grid().dims().x(), map.grid().dims().y(), map.grid().dims().z()};
+  detail::DenseCursor walk(start, dims);
   const uint8_t* states = map.states();
-  auto inside = [&](int k) { return cell[k] >= 0 && cell[k] < dims[k]; };
-  int64_t index = 0;
-  int outside_axes = 0;
-  for (int k = 0; k < 3; ++k) {
-    index += cell[k] * stride[k];
-    outside_axes += inside(k) ? 0 : 1;
-  }
   for (int64_t i = 0; i < max_steps; ++i) {
-    const bool near_end = std::abs(cell.x() - goal.x()) <= skip_end_cells &&
-                          std::abs(cell.y() - goal.y()) <= skip_end_cells &&
-                          std::abs(cell.z() - goal.z()) <= skip_end_cells;
+    const bool near_end = std::abs(walk.local(0) - goal.x()) <= skip_end_cells &&
+                          std::abs(walk.local(1) - goal.y()) <= skip_end_cells &&
+                          std::abs(walk.local(2) - goal.z()) <= skip_end_cells;
     if (near_end) return std::nullopt;
-    if (outside_axes == 0 && states[index] == static_cast<uint8_t>(CellState::kOccupied))
-      return static_cast<size_t>(index);
+    if (walk.inside() && states[walk.index()] == static_cast<uint8_t>(CellState::kOccupied))
+      return static_cast<size_t>(walk.index());
     int k = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
     if (t_max[k] > 1.0) return std::nullopt;  // passed b without reaching its neighbourhood (rounding)
-    outside_axes -= inside(k) ? 0 : 1;
-    cell[k] += step[k];
-    index += step[k] * stride[k];
-    outside_axes += inside(k) ? 0 : 1;
+    walk.step(k, static_cast<int>(step[k]));
     t_max[k] += t_delta[k];
   }
   return std::nullopt;

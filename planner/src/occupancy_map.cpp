@@ -1,5 +1,7 @@
 #include "oto/planner/occupancy_map.hpp"
 
+#include "dense_cursor.hpp"
+
 #include <octomap/OcTree.h>
 
 #include <algorithm>
@@ -55,16 +57,10 @@ bool for_each_ray_cell(const octomap::OcTree& tree, const DenseFrame& frame, con
   octomap::OcTreeKey key, key_end;
   if (!tree.coordToKeyChecked(origin, key) || !tree.coordToKeyChecked(end, key_end)) return false;
   if (key == key_end) return true;
-  int64_t local[3], index = 0;
-  bool inside[3];
-  int outside_axes = 0;
-  for (int i = 0; i < 3; ++i) {
-    local[i] = int64_t{key[i]} - frame.offset[i];
-    inside[i] = local[i] >= 0 && local[i] < frame.dims[i];
-    outside_axes += inside[i] ? 0 : 1;
-    index += local[i] * frame.stride[i];
-  }
-  if (outside_axes == 0) f(index);
+  int64_t local[3];
+  for (int i = 0; i < 3; ++i) local[i] = int64_t{key[i]} - frame.offset[i];
+  detail::DenseCursor cell(local, frame.dims);
+  if (cell.inside()) f(cell.index());
   octomap::point3d direction = end - origin;
   const auto length = static_cast<float>(direction.norm());
   direction /= length;
@@ -90,15 +86,11 @@ bool for_each_ray_cell(const octomap::OcTree& tree, const DenseFrame& frame, con
     key[dim] = static_cast<octomap::key_type>(key[dim] + step[dim]);
     t_max[dim] += t_delta[dim];
     if (key == key_end) return true;
-    local[dim] += step[dim];
-    index += step[dim] * frame.stride[dim];
-    const bool now_inside = local[dim] >= 0 && local[dim] < frame.dims[dim];
-    outside_axes += (inside[dim] ? 1 : 0) - (now_inside ? 1 : 0);
-    inside[dim] = now_inside;
+    cell.step(dim, step[dim]);
     dim = argmin();  // t_max[dim] is also the minimum the next line tests
     // Past the segment's length without reaching end's cell (rounding).
     if (t_max[dim] > length) return true;
-    if (outside_axes == 0) f(index);
+    if (cell.inside()) f(cell.index());
   }
 }
 

@@ -125,10 +125,14 @@ std::vector<TrialKey> all_trials(const BenchSpec& spec) {
   return keys;
 }
 
+std::optional<Renders> renders_from_name(const std::string& name) {
+  for (const Renders r : {Renders::kFirstSeed, Renders::kAll, Renders::kNone})
+    if (name == renders_name(r)) return r;
+  return std::nullopt;
+}
+
 Renders parse_renders(const std::string& text) {
-  if (text == "first") return Renders::kFirstSeed;
-  if (text == "all") return Renders::kAll;
-  if (text == "none") return Renders::kNone;
+  if (const auto r = renders_from_name(text)) return *r;
   throw UsageError("--renders: '" + text + "' is not first, all or none");
 }
 
@@ -189,12 +193,9 @@ std::optional<BenchSpec> read_manifest(const fs::path& out) {
   // Benches from before the key: every trial rendered, or none with
   // --no-render among the arguments passed on (now this key's "none").
   if (const Json* renders = j.find("renders")) {
-    if (!renders->is_string()) throw InputError(file.string() + ": key 'renders' is not a string");
-    try {
-      spec.renders = parse_renders(renders->string());
-    } catch (const UsageError&) {
-      throw InputError(file.string() + ": key 'renders' is not first, all or none");
-    }
+    const auto r = renders->is_string() ? renders_from_name(renders->string()) : std::nullopt;
+    if (!r) throw InputError(file.string() + ": key 'renders' is not \"first\", \"all\" or \"none\"");
+    spec.renders = *r;
   } else {
     auto& args = spec.explore_args;
     const auto kept_end = std::remove(args.begin(), args.end(), std::string("--no-render"));

@@ -29,7 +29,8 @@ struct Shard {
 // The figures use each world and method's first seed only, and a render
 // takes seconds (OSMesa, a few hundred MB), so by default only those render.
 enum class Renders { kFirstSeed, kAll, kNone };
-Renders parse_renders(const std::string& text);  // "first", "all", "none"; UsageError otherwise
+std::optional<Renders> renders_from_name(const std::string& name);  // "first", "all", "none"
+Renders parse_renders(const std::string& text);  // of --renders; UsageError if not a name
 std::string renders_name(Renders r);
 
 struct BenchSpec {
