@@ -40,8 +40,14 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 
-add_subdirectory(planner)
+# Robot side (no simulator libraries): core types, solvers, perception, planners.
+add_subdirectory(core)
+add_subdirectory(solvers/atsp)
+add_subdirectory(perception)
+add_subdirectory(planners)
+# The simulator (the true world and its judge), then the programs where the two meet.
 add_subdirectory(sim)
+add_subdirectory(apps)
 
 if(OTO_BUILD_TESTS)
   enable_testing()

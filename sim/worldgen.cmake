@@ -11,6 +11,3 @@ add_library(oto_worldgen_lib
 )
 target_include_directories(oto_worldgen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(oto_worldgen_lib PUBLIC oto_sim_mesh Eigen3::Eigen PRIVATE oto_warnings)
-
-add_executable(oto_worldgen apps/oto_worldgen.cpp)
-target_link_libraries(oto_worldgen PRIVATE oto_worldgen_lib oto_warnings)

@@ -158,10 +158,10 @@ std::vector<float> wall_factors(const KnownMapOracle::Config& c,
 }
 
 // Penalised shortest-path costs between all tour nodes (row-major).
-planner::AtspProblem distance_matrix(const ReachableGround& ground,
+atsp::AtspProblem distance_matrix(const ReachableGround& ground,
                                      const std::vector<float>& factors,
                                      const std::vector<int>& nodes, int threads) {
-  planner::AtspProblem p;
+  atsp::AtspProblem p;
   p.n = static_cast<int>(nodes.size());
   p.cost.assign(nodes.size() * nodes.size(), 0.0);
   parallel_for(nodes.size(), threads, [&](size_t i, int) {
@@ -174,15 +174,15 @@ planner::AtspProblem distance_matrix(const ReachableGround& ground,
   return p;
 }
 
-std::vector<int> visiting_order(const KnownMapOracle::Config& c, const planner::AtspProblem& p,
+std::vector<int> visiting_order(const KnownMapOracle::Config& c, const atsp::AtspProblem& p,
                                 OracleResult& result) {
   if (p.n == 1) return {0};
-  planner::AtspSolver::Config sc;
-  sc.max_kicks = c.atsp_max_kicks >= 0 ? c.atsp_max_kicks : planner::AtspSolver::default_kicks(p.n);
+  atsp::AtspSolver::Config sc;
+  sc.max_kicks = c.atsp_max_kicks >= 0 ? c.atsp_max_kicks : atsp::AtspSolver::default_kicks(p.n);
   sc.time_budget_ms = c.atsp_time_budget_ms;
   sc.seed = c.atsp_seed;
   const auto t0 = Clock::now();
-  const planner::AtspSolution sol = planner::AtspSolver(sc).solve_path(p, 0);
+  const atsp::AtspSolution sol = atsp::AtspSolver(sc).solve_path(p, 0);
   result.atsp_wall_s = std::chrono::duration<double>(Clock::now() - t0).count();
   if (sol.time_budget_hit)
     throw std::runtime_error(

@@ -15,17 +15,17 @@
 #include <random>
 #include <string>
 
-#include "oto/planner/atsp.hpp"
-#include "oto/planner/tsplib.hpp"
 #include "atsp_instances.hpp"
+#include "oto/atsp/atsp.hpp"
+#include "oto/atsp/tsplib.hpp"
 
 namespace {
 
-using oto::planner::AtspProblem;
-using oto::planner::AtspSolution;
-using oto::planner::AtspSolver;
-using oto::planner::testing::euclidean_asymmetric;
-using oto::planner::testing::uniform_int;
+using oto::atsp::AtspProblem;
+using oto::atsp::AtspSolution;
+using oto::atsp::AtspSolver;
+using oto::testing::euclidean_asymmetric;
+using oto::testing::uniform_int;
 
 void solve_and_report(benchmark::State& state, const AtspProblem& p, double reference, uint64_t seed) {
   AtspSolver::Config config;
@@ -44,7 +44,7 @@ void solve_and_report(benchmark::State& state, const AtspProblem& p, double refe
 }
 
 void BM_Tsplib(benchmark::State& state, const std::string& name, double optimum) {
-  const auto inst = oto::planner::read_tsplib(std::string(OTO_TSPLIB_DIR) + "/" + name + ".atsp");
+  const auto inst = oto::atsp::read_tsplib(std::string(OTO_TSPLIB_DIR) + "/" + name + ".atsp");
   solve_and_report(state, inst.problem, optimum, static_cast<uint64_t>(state.range(0)));
 }
 

@@ -15,8 +15,8 @@
 #include <random>
 #include <stdexcept>
 
-#include "oto/planner/frontier.hpp"
-#include "oto/planner/frontier_tracker.hpp"
+#include "oto/perception/frontier.hpp"
+#include "oto/planners/oto/frontier_tracker.hpp"
 #include "oto/sim/route_driver.hpp"
 #include "planner_config.hpp"
 #include "route_replay.hpp"
@@ -29,11 +29,11 @@ int main(int argc, char** argv) {
       argc > 1 ? std::filesystem::path(argv[1]) : std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "garage.yaml";
   const size_t max_scans = argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 3000;
   const sim::Scenario scenario(world, sim::RunConfig{});
-  const planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
-  planner::OccupancyMap::Config mc = config.map;
-  mc.z_shift_m = planner::OccupancyMap::z_shift_for_ground(scenario.start().position_W.z(), mc.resolution_m);
-  planner::OccupancyMap map(mc);
-  planner::FrontierTracker selective, blocks;
+  const planners::tare::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
+  perception::OccupancyMap::Config mc = config.map;
+  mc.z_shift_m = perception::OccupancyMap::z_shift_for_ground(scenario.start().position_W.z(), mc.resolution_m);
+  perception::OccupancyMap map(mc);
+  planners::oto::FrontierTracker selective, blocks;
   std::filesystem::path route = world;
   route.replace_extension(".route.csv");
   auto poses = testing::route_poses(scenario, sim::load_route_csv(route));
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
       run_blocks();
       run_selective();
     }
-    full_ms.push_back(time_ms([&] { f = planner::FullFrontierDetector().detect(map, window); }));  // always last
+    full_ms.push_back(time_ms([&] { f = perception::FullFrontierDetector().detect(map, window); }));  // always last
     if (a != f || b != f) {
       std::fprintf(stderr, "bench_frontier: window sets differ at scan %zu\n", k);
       return 1;

@@ -10,8 +10,8 @@
 #include <cstdlib>
 #include <random>
 
-#include "oto/planner/line_of_sight.hpp"
-#include "oto/planner/occupancy_map.hpp"
+#include "oto/perception/line_of_sight.hpp"
+#include "oto/perception/occupancy_map.hpp"
 #include "oto/sim/route_driver.hpp"
 #include "oto/sim/scenario.hpp"
 
@@ -106,10 +106,10 @@ std::vector<Scan> route_scans(Scenario& s, size_t n) {
   return scans;
 }
 
-planner::OccupancyMap::Config map_config(Scenario& s) {
-  planner::OccupancyMap::Config config;
+perception::OccupancyMap::Config map_config(Scenario& s) {
+  perception::OccupancyMap::Config config;
   config.bounds_W = s.spec().bounds_W;
-  return planner::OccupancyMap::for_start(config, s.start().position_W.z());
+  return perception::OccupancyMap::for_start(config, s.start().position_W.z());
 }
 
 // Each iteration inserts the route's scans into a fresh map, as a planner
@@ -117,9 +117,9 @@ planner::OccupancyMap::Config map_config(Scenario& s) {
 void BM_MapInsertAlongRoute(benchmark::State& state) {
   Scenario& s = scenario();
   const std::vector<Scan> scans = route_scans(s, static_cast<size_t>(state.range(0)));
-  const planner::OccupancyMap::Config config = map_config(s);
+  const perception::OccupancyMap::Config config = map_config(s);
   for (auto _ : state) {
-    planner::OccupancyMap map(config);
+    perception::OccupancyMap map(config);
     for (const Scan& scan : scans) map.insert_from_vehicle(scan, 0.75, 0.3, 1.0);
     benchmark::DoNotOptimize(map.num_known_cells());
   }
@@ -134,7 +134,7 @@ BENCHMARK(BM_MapInsertAlongRoute)->Arg(300)->Unit(benchmark::kSecond)->Iteration
 void BM_LineOfSight(benchmark::State& state) {
   Scenario& s = scenario();
   const std::vector<Scan> scans = route_scans(s, 300);
-  planner::OccupancyMap map(map_config(s));
+  perception::OccupancyMap map(map_config(s));
   for (const Scan& scan : scans) map.insert_from_vehicle(scan, 0.75, 0.3, 1.0);
   std::mt19937_64 rng(2);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -147,7 +147,7 @@ void BM_LineOfSight(benchmark::State& state) {
   }
   size_t visible = 0;
   for (auto _ : state)
-    for (const auto& [a, b] : queries) visible += planner::line_of_sight(map, a, b) ? 1 : 0;
+    for (const auto& [a, b] : queries) visible += perception::line_of_sight(map, a, b) ? 1 : 0;
   state.counters["queries_per_s"] = benchmark::Counter(static_cast<double>(queries.size() * state.iterations()),
                                                        benchmark::Counter::kIsRate);
   state.counters["visible_fraction"] =

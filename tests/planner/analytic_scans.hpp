@@ -8,9 +8,10 @@
 #include <numbers>
 #include <vector>
 
-#include "oto/types/scan.hpp"
+#include "modules.hpp"
+#include "oto/core/scan.hpp"
 
-namespace oto::planner::testing {
+namespace oto::testing {
 
 // A ramp surface over [x0, x1] x [y0, y1] rising linearly along x.
 struct Ramp {
@@ -96,4 +97,4 @@ inline Scan lidar_scan(const AnalyticWorld& w, const Eigen::Vector3d& origin, do
   return s;
 }
 
-}  // namespace oto::planner::testing
+}  // namespace oto::testing

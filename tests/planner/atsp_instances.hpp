@@ -6,9 +6,10 @@
 #include <random>
 #include <vector>
 
-#include "oto/planner/atsp.hpp"
+#include "oto/atsp/atsp.hpp"
 
-namespace oto::planner::testing {
+namespace oto::testing {
+using atsp::AtspProblem;
 
 // Integer in [lo, hi] with our own mapping (identical on every standard library).
 inline int uniform_int(std::mt19937_64& rng, int lo, int hi) {
@@ -28,4 +29,4 @@ inline AtspProblem euclidean_asymmetric(int n, uint64_t seed, int noise = 200) {
   return p;
 }
 
-}  // namespace oto::planner::testing
+}  // namespace oto::testing

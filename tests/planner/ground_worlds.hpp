@@ -4,8 +4,9 @@
 
 #include "analytic_scans.hpp"
 #include "map_fixtures.hpp"
+#include "modules.hpp"
 
-namespace oto::planner::testing {
+namespace oto::testing {
 
 // A ramp (12 %) from a lower floor up to a raised deck 1.5 m high, between
 // walls 6 m apart, mapped with a 4 m sensor from x = 2 to 22: unknown from
@@ -32,4 +33,4 @@ struct RampToDeck {
   }
 };
 
-}  // namespace oto::planner::testing
+}  // namespace oto::testing

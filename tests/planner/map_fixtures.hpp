@@ -5,10 +5,11 @@
 #include <Eigen/Geometry>
 #include <limits>
 
-#include "oto/planner/occupancy_map.hpp"
-#include "oto/planner/viewpoints.hpp"
+#include "modules.hpp"
+#include "oto/perception/occupancy_map.hpp"
+#include "oto/planners/tare/viewpoints.hpp"
 
-namespace oto::planner::testing {
+namespace oto::testing {
 
 // A map over bounds_W whose cells put the ground z = 0 mid-layer.
 inline OccupancyMap::Config ground_map_config(const Eigen::AlignedBox3d& bounds_W) {
@@ -29,4 +30,4 @@ inline int nearest_lattice_node(const LocalViewpoints& local, double x, double y
   return best;
 }
 
-}  // namespace oto::planner::testing
+}  // namespace oto::testing

@@ -13,15 +13,15 @@
 #include <stdexcept>
 #include <string>
 
-#include "oto/planner/atsp.hpp"
-#include "oto/planner/tsplib.hpp"
 #include "atsp_instances.hpp"
+#include "oto/atsp/atsp.hpp"
+#include "oto/atsp/tsplib.hpp"
 
-using oto::planner::AtspProblem;
-using oto::planner::AtspSolution;
-using oto::planner::AtspSolver;
-using oto::planner::testing::euclidean_asymmetric;
-using oto::planner::testing::uniform_int;
+using oto::atsp::AtspProblem;
+using oto::atsp::AtspSolution;
+using oto::atsp::AtspSolver;
+using oto::testing::euclidean_asymmetric;
+using oto::testing::uniform_int;
 
 namespace {
 
@@ -53,7 +53,7 @@ double brute_force(const AtspProblem& p, int start, bool open, int end = -1) {
     std::vector<int> order{start};
     order.insert(order.end(), middle.begin(), middle.end());
     if (end >= 0) order.push_back(end);
-    best = std::min(best, open ? oto::planner::path_cost(p, order) : oto::planner::tour_cost(p, order));
+    best = std::min(best, open ? oto::atsp::path_cost(p, order) : oto::atsp::tour_cost(p, order));
   } while (std::next_permutation(middle.begin(), middle.end()));
   return best;
 }
@@ -68,7 +68,7 @@ void expect_permutation(const std::vector<int>& order, int n) {
 void expect_valid_tour(const AtspProblem& p, const AtspSolution& s) {
   expect_permutation(s.order, p.n);
   EXPECT_EQ(s.order.front(), 0);
-  EXPECT_DOUBLE_EQ(s.cost, oto::planner::tour_cost(p, s.order));
+  EXPECT_DOUBLE_EQ(s.cost, oto::atsp::tour_cost(p, s.order));
 }
 
 std::string tsplib_file(const std::string& name) { return std::string(OTO_TSPLIB_DIR) + "/" + name + ".atsp"; }
@@ -97,14 +97,14 @@ TEST(AtspExact, MatchesBruteForceOnPaths) {
       const AtspSolution free_end = solver.solve_path(p, start);
       expect_permutation(free_end.order, n);
       EXPECT_EQ(free_end.order.front(), start);
-      EXPECT_DOUBLE_EQ(free_end.cost, oto::planner::path_cost(p, free_end.order));
+      EXPECT_DOUBLE_EQ(free_end.cost, oto::atsp::path_cost(p, free_end.order));
       EXPECT_DOUBLE_EQ(free_end.cost, brute_force(p, start, true)) << "n=" << n;
       ASSERT_NE(start, end);
       const AtspSolution fixed = solver.solve_path(p, start, end);
       expect_permutation(fixed.order, n);
       EXPECT_EQ(fixed.order.front(), start);
       EXPECT_EQ(fixed.order.back(), end);
-      EXPECT_DOUBLE_EQ(fixed.cost, oto::planner::path_cost(p, fixed.order));
+      EXPECT_DOUBLE_EQ(fixed.cost, oto::atsp::path_cost(p, fixed.order));
       EXPECT_DOUBLE_EQ(fixed.cost, brute_force(p, start, true, end)) << "n=" << n;
       EXPECT_TRUE(free_end.optimal && fixed.optimal);
     }
@@ -160,8 +160,8 @@ TEST(AtspCosts, AsymmetryIsPriced) {
     std::iota(forward.begin(), forward.end(), 0);
     std::vector<int> backward{0};
     for (int i = n - 1; i >= 1; --i) backward.push_back(i);
-    EXPECT_EQ(oto::planner::tour_cost(p, forward), n);
-    EXPECT_EQ(oto::planner::tour_cost(p, backward), 100.0 * n);
+    EXPECT_EQ(oto::atsp::tour_cost(p, forward), n);
+    EXPECT_EQ(oto::atsp::tour_cost(p, backward), 100.0 * n);
     for (const AtspSolver& solver : {AtspSolver(), AtspSolver(ils_only())}) {
       const AtspSolution s = solver.solve_tour(p);
       EXPECT_EQ(s.cost, n);
@@ -249,11 +249,11 @@ TEST(AtspDeterminism, SameSeedSameTour) {
   const AtspSolution fa = AtspSolver(c).solve_path(p, 7, 3);
   EXPECT_EQ(fa.order.front(), 7);
   EXPECT_EQ(fa.order.back(), 3);
-  EXPECT_DOUBLE_EQ(fa.cost, oto::planner::path_cost(p, fa.order));
+  EXPECT_DOUBLE_EQ(fa.cost, oto::atsp::path_cost(p, fa.order));
 }
 
 TEST(AtspTsplib, ParsesInstances) {
-  const auto br17 = oto::planner::read_tsplib(tsplib_file("br17"));
+  const auto br17 = oto::atsp::read_tsplib(tsplib_file("br17"));
   EXPECT_EQ(br17.name, "br17");
   EXPECT_EQ(br17.type, "ATSP");
   ASSERT_EQ(br17.problem.n, 17);
@@ -262,12 +262,12 @@ TEST(AtspTsplib, ParsesInstances) {
   EXPECT_EQ(br17.problem.at(0, 16), 5);  // the row continues on the next line
   EXPECT_EQ(br17.problem.at(1, 9), 0);
   EXPECT_EQ(br17.problem.at(16, 16), 9999);
-  const auto ftv33 = oto::planner::read_tsplib(tsplib_file("ftv33"));  // no EOF line
+  const auto ftv33 = oto::atsp::read_tsplib(tsplib_file("ftv33"));  // no EOF line
   ASSERT_EQ(ftv33.problem.n, 34);
   EXPECT_EQ(ftv33.problem.at(0, 1), 26);
   EXPECT_EQ(ftv33.problem.at(0, 6), 134);
   EXPECT_EQ(ftv33.problem.at(33, 33), 0);
-  const auto ftv70 = oto::planner::read_tsplib(tsplib_file("ftv70"));
+  const auto ftv70 = oto::atsp::read_tsplib(tsplib_file("ftv70"));
   ASSERT_EQ(ftv70.problem.n, 71);
   EXPECT_EQ(ftv70.problem.at(0, 2), 46);
 }
@@ -278,7 +278,7 @@ TEST(AtspTsplib, SolvesWithinOnePercent) {
     double optimum;  // tests/data/tsplib/OPTIMA.txt
   } cases[] = {{"br17", 39}, {"ftv33", 1286}, {"ftv70", 1950}};
   for (const auto& c : cases) {
-    const auto inst = oto::planner::read_tsplib(tsplib_file(c.name));
+    const auto inst = oto::atsp::read_tsplib(tsplib_file(c.name));
     const AtspSolution s = AtspSolver(ils_only()).solve_tour(inst.problem);
     expect_valid_tour(inst.problem, s);
     EXPECT_LE(s.cost, 1.01 * c.optimum) << c.name;
@@ -286,7 +286,7 @@ TEST(AtspTsplib, SolvesWithinOnePercent) {
   }
   AtspSolver::Config exact;
   exact.exact_max_nodes = 17;
-  const AtspSolution br17 = AtspSolver(exact).solve_tour(oto::planner::read_tsplib(tsplib_file("br17")).problem);
+  const AtspSolution br17 = AtspSolver(exact).solve_tour(oto::atsp::read_tsplib(tsplib_file("br17")).problem);
   EXPECT_EQ(br17.cost, 39);
   EXPECT_TRUE(br17.optimal);
 }
@@ -295,7 +295,7 @@ namespace {
 std::string parse_error(const std::string& text) {
   std::istringstream in(text);
   try {
-    oto::planner::parse_tsplib(in, "x.atsp");
+    oto::atsp::parse_tsplib(in, "x.atsp");
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -306,7 +306,7 @@ const std::string kHeader = "NAME: t\nTYPE: ATSP\nDIMENSION: 2\nEDGE_WEIGHT_TYPE
 
 TEST(AtspTsplib, RejectsBadFiles) {
   std::istringstream ok(kHeader + "EDGE_WEIGHT_FORMAT: FULL_MATRIX\nEDGE_WEIGHT_SECTION\n0 1\n2\n 0\nEOF\n");
-  const auto inst = oto::planner::parse_tsplib(ok, "ok.atsp");
+  const auto inst = oto::atsp::parse_tsplib(ok, "ok.atsp");
   EXPECT_EQ(inst.problem.at(1, 0), 2);
 
   EXPECT_EQ(parse_error(kHeader + "EDGE_WEIGHT_FORMAT: UPPER_ROW\n"),
@@ -322,5 +322,5 @@ TEST(AtspTsplib, RejectsBadFiles) {
   EXPECT_EQ(parse_error(full + "0 1 2 0 5\n"), "x.atsp:7: more than DIMENSION^2 = 4 weights");
   EXPECT_EQ(parse_error(full + "0 inf 2 0\n"), "x.atsp: weight 0 -> 1 is not finite");
   EXPECT_EQ(parse_error(kHeader), "x.atsp:4: no EDGE_WEIGHT_SECTION");
-  EXPECT_THROW(oto::planner::read_tsplib("/nonexistent/file.atsp"), std::runtime_error);
+  EXPECT_THROW(oto::atsp::read_tsplib("/nonexistent/file.atsp"), std::runtime_error);
 }

@@ -6,9 +6,10 @@
 #include <map>
 #include <random>
 
-#include "oto/planner/cell_map.hpp"
+#include "modules.hpp"
+#include "oto/core/cell_map.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 TEST(CellMap, AgreesWithStdMapThroughGrowth) {
@@ -48,4 +49,4 @@ TEST(CellMap, AgreesWithStdMapThroughGrowth) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -10,9 +10,10 @@
 
 #include "analytic_scans.hpp"
 #include "map_fixtures.hpp"
-#include "oto/planner/exploration_planner.hpp"
+#include "modules.hpp"
+#include "oto/planners/tare/exploration_planner.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 TEST(ExplorationPlanner, EndsDoneWhenOnlyUnreachableExploringSpaceIsLeft) {
@@ -52,4 +53,4 @@ TEST(ExplorationPlanner, EndsDoneWhenOnlyUnreachableExploringSpaceIsLeft) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

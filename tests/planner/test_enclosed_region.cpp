@@ -13,9 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "oto/planner/enclosed_region.hpp"
+#include "modules.hpp"
+#include "oto/planners/oto/enclosed_region.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 using V2 = Eigen::Vector2d;
@@ -342,4 +343,4 @@ TEST(EnclosedRegion, Timing) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -9,9 +9,10 @@
 
 #include "analytic_scans.hpp"
 #include "map_fixtures.hpp"
-#include "oto/planner/exploration_planner.hpp"
+#include "modules.hpp"
+#include "oto/planners/tare/exploration_planner.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 TEST(ExplorationPlanner, EscapesAPocketTheMapClosedAroundIt) {
@@ -99,4 +100,4 @@ TEST(ExplorationPlanner, PlansFromTheMainGroundWhenTheWayOutEndsUnderTheRobot) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

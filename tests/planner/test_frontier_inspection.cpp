@@ -10,10 +10,11 @@
 
 #include "analytic_scans.hpp"
 #include "map_fixtures.hpp"
-#include "oto/planner/frontier_inspection.hpp"
-#include "oto/planner/subspaces.hpp"
+#include "modules.hpp"
+#include "oto/planners/tare/frontier_inspection.hpp"
+#include "oto/planners/tare/subspaces.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 const Eigen::AlignedBox3d kBounds(Eigen::Vector3d(-2, -2, -1), Eigen::Vector3d(22, 12, 4));
@@ -204,4 +205,4 @@ TEST(Subspaces, FrontiersFarAboveAnyFloorOpenNothing) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

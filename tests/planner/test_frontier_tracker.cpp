@@ -11,11 +11,12 @@
 
 #include "analytic_scans.hpp"
 #include "map_fixtures.hpp"
-#include "oto/planner/frontier.hpp"
-#include "oto/planner/frontier_tracker.hpp"
-#include "oto/planner/occupancy_map.hpp"
+#include "modules.hpp"
+#include "oto/perception/frontier.hpp"
+#include "oto/perception/occupancy_map.hpp"
+#include "oto/planners/oto/frontier_tracker.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 const Eigen::AlignedBox3d kBounds(Eigen::Vector3d(-20, -20, -1), Eigen::Vector3d(20, 20, 4));
@@ -195,4 +196,4 @@ TEST(FrontierTracker, RefusesASecondMap) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -17,11 +17,12 @@
 #include "analytic_scans.hpp"
 #include "ground_worlds.hpp"
 #include "map_fixtures.hpp"
-#include "oto/planner/gbp.hpp"
-#include "oto/planner/ground_edges.hpp"
-#include "oto/planner/roadmap.hpp"
+#include "modules.hpp"
+#include "oto/perception/roadmap.hpp"
+#include "oto/planners/gbp/gbp.hpp"
+#include "oto/planners/sampling/ground_edges.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 // A corridor along x (y in [0, 4], 3 m walls), mapped with a 4 m sensor
@@ -437,4 +438,4 @@ TEST(Gbp, ValidateNamesTheField) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -10,10 +10,11 @@
 
 #include "analytic_scans.hpp"
 #include "map_fixtures.hpp"
-#include "oto/planner/ground_path.hpp"
-#include "oto/planner/roadmap.hpp"
+#include "modules.hpp"
+#include "oto/perception/roadmap.hpp"
+#include "oto/planners/sampling/ground_path.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 constexpr double kFootprint_m = 0.3;  // the vehicle's disc (TraversabilityMap::Config default)
@@ -130,4 +131,4 @@ TEST(Roadmap, DistancesToTargetsEqualTheFullSearchs) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -6,10 +6,11 @@
 #include <filesystem>
 
 #include "analytic_scans.hpp"
-#include "oto/planner/frontier.hpp"
-#include "oto/planner/occupancy_map.hpp"
+#include "modules.hpp"
+#include "oto/perception/frontier.hpp"
+#include "oto/perception/occupancy_map.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 OccupancyMap::Config map_config(const Eigen::AlignedBox3d& bounds) {
@@ -180,4 +181,4 @@ TEST(Frontier, DoorwayOpensFrontiersOutside) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -13,12 +13,13 @@
 #include "analytic_scans.hpp"
 #include "ground_worlds.hpp"
 #include "map_fixtures.hpp"
-#include "oto/planner/ground_edges.hpp"
-#include "oto/planner/ground_path.hpp"
-#include "oto/planner/nbvp.hpp"
-#include "oto/planner/roadmap.hpp"
+#include "modules.hpp"
+#include "oto/perception/roadmap.hpp"
+#include "oto/planners/nbvp/nbvp.hpp"
+#include "oto/planners/sampling/ground_edges.hpp"
+#include "oto/planners/sampling/ground_path.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 // A corridor along x (y in [0, 4], 3 m walls, open ends), mapped with a
@@ -277,4 +278,4 @@ TEST(Nbvp, ValidateNamesTheField) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -6,9 +6,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "oto/planner/path_smoothing.hpp"
+#include "modules.hpp"
+#include "oto/perception/path_smoothing.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 using V3 = Eigen::Vector3d;
@@ -167,4 +168,4 @@ TEST(RoundCorners, DegenerateInputs) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -5,10 +5,11 @@
 #include <cmath>
 
 #include "analytic_scans.hpp"
-#include "oto/planner/graph_search.hpp"
-#include "oto/planner/traversability.hpp"
+#include "modules.hpp"
+#include "oto/perception/graph_search.hpp"
+#include "oto/perception/traversability.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 // Lower deck z = 0 for x < 10; a 12 % ramp from x = 10 to 39.2 up to 3.5 m;
@@ -286,4 +287,4 @@ TEST(Traversability, IncrementalInvalidationMatchesAFreshMap) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

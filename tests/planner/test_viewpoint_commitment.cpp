@@ -3,9 +3,10 @@
 
 #include <algorithm>
 
-#include "oto/planner/viewpoint_commitment.hpp"
+#include "modules.hpp"
+#include "oto/planners/tare/viewpoint_commitment.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 TargetBlock block(std::vector<size_t> cells) {
@@ -124,4 +125,4 @@ TEST(ViewpointCommitment, RejectsBadConfigAndIndices) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -6,9 +6,10 @@
 
 #include <cmath>
 
-#include "oto/planner/viewpoint_evaluation.hpp"
+#include "modules.hpp"
+#include "oto/planners/oto/viewpoint_evaluation.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 EnclosedRegion region(double x0, double y0, double x1, double y1) {
@@ -70,4 +71,4 @@ TEST(EnclosedRegionMemory, ReplacesTheSameRoomAndDropsFinishedOnes) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

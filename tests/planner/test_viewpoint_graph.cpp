@@ -9,9 +9,10 @@
 
 #include "analytic_scans.hpp"
 #include "map_fixtures.hpp"
-#include "oto/planner/viewpoint_graph.hpp"
+#include "modules.hpp"
+#include "oto/planners/tare/viewpoint_graph.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 // A 12 x 12 m room; an inner wall at x = 6 from y = 0 to y = 8 leaves a 4 m gap.
@@ -100,4 +101,4 @@ TEST(ViewpointGraph, SplitGraphIsInfinite) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -8,9 +8,10 @@
 
 #include "analytic_scans.hpp"
 #include "map_fixtures.hpp"
-#include "oto/planner/viewpoint_refinement.hpp"
+#include "modules.hpp"
+#include "oto/planners/oto/viewpoint_refinement.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 // 14 x 10 m room; a full-height partition at x = 7 from y = 0 to y = 7.
@@ -98,4 +99,4 @@ TEST(ViewpointRefinement, SmallRadiusMergesNothing) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -8,13 +8,14 @@
 #include <random>
 
 #include "analytic_scans.hpp"
-#include "oto/planner/blocked_sight_cache.hpp"
-#include "oto/planner/graph_search.hpp"
-#include "oto/planner/line_of_sight.hpp"
-#include "oto/planner/traversability.hpp"
-#include "oto/planner/viewpoints.hpp"
+#include "modules.hpp"
+#include "oto/perception/blocked_sight_cache.hpp"
+#include "oto/perception/graph_search.hpp"
+#include "oto/perception/line_of_sight.hpp"
+#include "oto/perception/traversability.hpp"
+#include "oto/planners/tare/viewpoints.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 // A 12 x 10 m room with a 1 m pillar at (6, 5), mapped from two scans.
@@ -226,4 +227,4 @@ TEST(BlockedSightCache, ViewpointsEqualAFreshComputation) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -11,9 +11,10 @@
 
 #include "analytic_scans.hpp"
 #include "map_fixtures.hpp"
-#include "oto/planner/volumetric_gain.hpp"
+#include "modules.hpp"
+#include "oto/planners/sampling/volumetric_gain.hpp"
 
-namespace oto::planner {
+namespace oto::testing {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -228,4 +229,4 @@ TEST(VolumetricGain, ValidateNamesTheField) {
 }
 
 }  // namespace
-}  // namespace oto::planner
+}  // namespace oto::testing

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "oto/planner/exploration_planner.hpp"
+#include "oto/planners/tare/exploration_planner.hpp"
 #include "oto/sim/scenario.hpp"
 
 namespace oto::testing {
@@ -35,9 +35,10 @@ inline std::vector<Pose2_5> route_poses(const sim::Scenario& scenario, const Pat
 
 // The k-th scan of a replay mapped as the planner maps it: the vehicle's
 // footprint, then the scan (5 Hz sensor time). Returns the map's changes.
-inline const std::vector<size_t>& map_scan(const sim::Scenario& scenario, const planner::ExplorationConfig& config,
-                                           planner::OccupancyMap& map, const Pose2_5& pose, size_t k,
-                                           std::mt19937_64& rng) {
+inline const std::vector<size_t>& map_scan(const sim::Scenario& scenario,
+                                           const planners::tare::ExplorationConfig& config,
+                                           perception::OccupancyMap& map, const Pose2_5& pose,
+                                           size_t k, std::mt19937_64& rng) {
   const Eigen::Vector3d base = pose.position_W;
   map.mark_footprint(base, config.traversability.footprint_radius_m, config.traversability.body_height_m);
   const double sensor_h = scenario.lidar().config().sensor_height_m;

@@ -13,7 +13,7 @@
 namespace oto {
 namespace {
 
-sim::RunResult run(const sim::Scenario& scenario, std::unique_ptr<planner::Planner> planner) {
+sim::RunResult run(const sim::Scenario& scenario, std::unique_ptr<planners::Planner> planner) {
   apps::PlannerDriver driver(std::move(planner));
   return sim::run_simulation(scenario.sim_world(), scenario.config().vehicle, scenario.config().sim, driver, 1);
 }
@@ -28,10 +28,10 @@ void expect_explored(const sim::RunResult& r) {
 TEST(NbvpMini, ExploresToCompletionDeterministically) {
   const auto owner = testing::mini_scenario();
   const auto config = apps::load_nbvp_config(*owner, {}, 1);
-  const sim::RunResult a = run(*owner, std::make_unique<planner::NbvpPlanner>(config, owner->start()));
+  const sim::RunResult a = run(*owner, std::make_unique<planners::nbvp::NbvpPlanner>(config, owner->start()));
   expect_explored(a);
   RecordProperty("distance_m", std::to_string(a.distance_m));
-  const sim::RunResult b = run(*owner, std::make_unique<planner::NbvpPlanner>(config, owner->start()));
+  const sim::RunResult b = run(*owner, std::make_unique<planners::nbvp::NbvpPlanner>(config, owner->start()));
   EXPECT_EQ(a.distance_m, b.distance_m);
   EXPECT_EQ(a.exploration_time_s, b.exploration_time_s);
   EXPECT_EQ(a.coverage, b.coverage);
@@ -40,10 +40,10 @@ TEST(NbvpMini, ExploresToCompletionDeterministically) {
 TEST(GbpMini, ExploresToCompletionDeterministically) {
   const auto owner = testing::mini_scenario();
   const auto config = apps::load_gbp_config(*owner, {}, 1);
-  const sim::RunResult a = run(*owner, std::make_unique<planner::GbpPlanner>(config, owner->start()));
+  const sim::RunResult a = run(*owner, std::make_unique<planners::gbp::GbpPlanner>(config, owner->start()));
   expect_explored(a);
   RecordProperty("distance_m", std::to_string(a.distance_m));
-  const sim::RunResult b = run(*owner, std::make_unique<planner::GbpPlanner>(config, owner->start()));
+  const sim::RunResult b = run(*owner, std::make_unique<planners::gbp::GbpPlanner>(config, owner->start()));
   EXPECT_EQ(a.distance_m, b.distance_m);
   EXPECT_EQ(a.exploration_time_s, b.exploration_time_s);
   EXPECT_EQ(a.coverage, b.coverage);

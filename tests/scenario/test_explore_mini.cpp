@@ -29,7 +29,7 @@ TEST(TareMini, ExploresToCompletionWithoutCollisions) {
   const auto owner = testing::mini_scenario();
   const sim::Scenario& scenario = *owner;
   // The parameters oto_explore would use on this world.
-  const planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
+  const planners::tare::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
   apps::PlannerDriver driver(config, scenario.start());
   const sim::RunResult r = run_and_check(scenario, driver);
   RecordProperty("distance_m", std::to_string(r.distance_m));
@@ -45,7 +45,7 @@ TEST(TareMini, ExploresToCompletionWithoutCollisions) {
 TEST(OtoMini, ExploresToCompletionAndSelectiveFrontiersMatchTheFullDetector) {
   const auto owner = testing::mini_scenario();
   const sim::Scenario& scenario = *owner;
-  planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1, "oto");
+  planners::tare::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1, "oto");
   config.measure_full_frontier = true;
   ASSERT_TRUE(config.oto.selective_frontiers && config.oto.refinement && config.oto.evaluation.enclosed_cost);
   apps::PlannerDriver driver(config, scenario.start());

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <random>
 
-#include "oto/planner/frontier.hpp"
-#include "oto/planner/frontier_tracker.hpp"
+#include "oto/perception/frontier.hpp"
+#include "oto/planners/oto/frontier_tracker.hpp"
 #include "oto/sim/route_driver.hpp"
 #include "oto/sim/scenario.hpp"
 #include "planner_config.hpp"
@@ -28,11 +28,11 @@ using testing::time_ms;
 TEST(FrontierReplay, TrackerEqualsFullDetectorOnEveryScanOfTheMiniRoute) {
   const sim::Scenario scenario(kWorlds / "mini.yaml", sim::RunConfig{});
   // The map exactly as the planner configures it (ExplorationPlanner's constructor).
-  const planner::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
-  planner::OccupancyMap::Config mc = config.map;
-  mc.z_shift_m = planner::OccupancyMap::z_shift_for_ground(scenario.start().position_W.z(), mc.resolution_m);
-  planner::OccupancyMap map(mc);
-  planner::FrontierTracker tracker;
+  const planners::tare::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
+  perception::OccupancyMap::Config mc = config.map;
+  mc.z_shift_m = perception::OccupancyMap::z_shift_for_ground(scenario.start().position_W.z(), mc.resolution_m);
+  perception::OccupancyMap map(mc);
+  planners::oto::FrontierTracker tracker;
   const auto poses = testing::route_poses(scenario, sim::load_route_csv(kWorlds / "mini.route.csv"));
   ASSERT_GT(poses.size(), 200u);
 
@@ -46,8 +46,8 @@ TEST(FrontierReplay, TrackerEqualsFullDetectorOnEveryScanOfTheMiniRoute) {
     // TARE's cycle: every cell of the window around the robot.
     const Eigen::AlignedBox3d window(base - Eigen::Vector3d(h, h, h), base + Eigen::Vector3d(h, h, h));
     std::vector<size_t> in_window;
-    full_ms.push_back(time_ms([&] { in_window = planner::FullFrontierDetector().detect(map, window); }));
-    ASSERT_EQ(tracker.cells(), planner::FullFrontierDetector().detect(map, mc.bounds_W)) << "scan " << k;
+    full_ms.push_back(time_ms([&] { in_window = perception::FullFrontierDetector().detect(map, window); }));
+    ASSERT_EQ(tracker.cells(), perception::FullFrontierDetector().detect(map, mc.bounds_W)) << "scan " << k;
     ASSERT_EQ(tracker.cells_in(window), in_window) << "scan " << k;
     checked_ratio.push_back(static_cast<double>(tracker.last_checked()) / map.num_known_cells());
   }

@@ -13,7 +13,8 @@ namespace {
 
 const std::filesystem::path kConfigs = std::filesystem::path(OTO_SOURCE_DIR) / "configs";
 
-void expect_same_scene_parameters(const planner::ExplorationConfig& a, const planner::ExplorationConfig& b) {
+void expect_same_scene_parameters(const planners::tare::ExplorationConfig& a,
+                                  const planners::tare::ExplorationConfig& b) {
   EXPECT_EQ(a.map.resolution_m, b.map.resolution_m);
   EXPECT_EQ(a.viewpoints.horizon_size_m, b.viewpoints.horizon_size_m);
   EXPECT_EQ(a.viewpoints.lattice_resolution_m, b.viewpoints.lattice_resolution_m);
@@ -32,10 +33,10 @@ void expect_same_scene_parameters(const planner::ExplorationConfig& a, const pla
 // Each preset, applied over the other scene's defaults, gives its own scene's
 // defaults: the file writes out every parameter in which the scenes differ.
 TEST(PlannerConfig, PresetsEqualSceneDefaults) {
-  planner::ExplorationConfig indoor = scene_defaults(true);
+  planners::tare::ExplorationConfig indoor = scene_defaults(true);
   apply_planner_sections({kConfigs / "tare_indoor.yaml"}, indoor);
   expect_same_scene_parameters(indoor, scene_defaults(false));
-  planner::ExplorationConfig garage = scene_defaults(false);
+  planners::tare::ExplorationConfig garage = scene_defaults(false);
   apply_planner_sections({kConfigs / "tare_garage.yaml"}, garage);
   expect_same_scene_parameters(garage, scene_defaults(true));
   EXPECT_NE(scene_defaults(true).viewpoints.horizon_size_m, scene_defaults(false).viewpoints.horizon_size_m);
@@ -56,7 +57,7 @@ class PlannerConfigErrors : public ::testing::Test {
   // The error the file raises, or "" if it loads.
   std::string error_of(const std::string& text, bool allow_oto = false) {
     const auto path = write(text);
-    planner::ExplorationConfig c = scene_defaults(false);
+    planners::tare::ExplorationConfig c = scene_defaults(false);
     if (allow_oto) c.oto = oto_all_on();
     try {
       apply_planner_sections({path}, c, allow_oto);
@@ -99,7 +100,7 @@ TEST_F(PlannerConfigErrors, OtoSection) {
 // The paper's parameters (Table I, §IV) are OTO's defaults, and every
 // ablation file switches exactly what its name says.
 TEST(PlannerConfig, OtoDefaultsAndAblations) {
-  const planner::OtoConfig o = oto_all_on();
+  const planners::tare::OtoConfig o = oto_all_on();
   EXPECT_TRUE(o.selective_frontiers && o.refinement && o.evaluation.enclosed_cost && o.evaluation.path_cost &&
               o.evaluation.direction_cost);
   EXPECT_EQ(o.enclosed.sample_radius_m, 1.0);
@@ -113,7 +114,7 @@ TEST(PlannerConfig, OtoDefaultsAndAblations) {
   EXPECT_EQ(o.enclosed.box_size_xy_m, 20.0);
   EXPECT_EQ(o.enclosed.box_height_m, 5.0);
   // configs/oto.yaml writes them out: applied over values changed away, it restores every one.
-  planner::ExplorationConfig written = scene_defaults(false);
+  planners::tare::ExplorationConfig written = scene_defaults(false);
   written.oto.evaluation.w_r = written.oto.evaluation.w_l = written.oto.evaluation.w_d = 1.0;
   written.oto.refine.radius_m = written.oto.enclosed.sample_radius_m = 2.0;
   written.oto.enclosed.box_size_xy_m = written.oto.enclosed.box_height_m = 9.0;
@@ -122,7 +123,7 @@ TEST(PlannerConfig, OtoDefaultsAndAblations) {
   written.oto.enclosed.min_occupied_quadrants = 4;
   written.oto.enclosed_redetect_m = written.oto.enclosed_redetect_s = 0.0;
   apply_planner_sections({kConfigs / "oto.yaml"}, written, true);
-  const planner::OtoConfig& w = written.oto;
+  const planners::tare::OtoConfig& w = written.oto;
   EXPECT_TRUE(w.selective_frontiers && w.refinement && w.evaluation.enclosed_cost && w.evaluation.path_cost &&
               w.evaluation.direction_cost);
   EXPECT_EQ(w.evaluation.w_r, o.evaluation.w_r);
@@ -138,14 +139,14 @@ TEST(PlannerConfig, OtoDefaultsAndAblations) {
   EXPECT_EQ(w.enclosed.min_occupied_quadrants, o.enclosed.min_occupied_quadrants);
   EXPECT_EQ(w.enclosed_redetect_m, o.enclosed_redetect_m);
   EXPECT_EQ(w.enclosed_redetect_s, o.enclosed_redetect_s);
-  auto flags = [](const planner::OtoConfig& c) {
+  auto flags = [](const planners::tare::OtoConfig& c) {
     return std::vector<bool>{c.selective_frontiers, c.evaluation.enclosed_cost, c.evaluation.path_cost,
                              c.evaluation.direction_cost, c.refinement};
   };
   const std::vector<std::string> parts{"selective_frontiers", "enclosed_cost", "path_cost", "direction_cost",
                                        "refinement"};
   for (size_t k = 0; k < parts.size(); ++k) {
-    planner::ExplorationConfig no = scene_defaults(false), only = scene_defaults(false);
+    planners::tare::ExplorationConfig no = scene_defaults(false), only = scene_defaults(false);
     no.oto = only.oto = oto_all_on();
     apply_planner_sections({kConfigs / "ablation" / ("no_" + parts[k] + ".yaml")}, no, true);
     apply_planner_sections({kConfigs / "ablation" / ("only_" + parts[k] + ".yaml")}, only, true);

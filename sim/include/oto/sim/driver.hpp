@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
+#include "oto/core/pose.hpp"
+#include "oto/core/scan.hpp"
 #include "oto/sim/vehicle.hpp"
-#include "oto/types/pose.hpp"
-#include "oto/types/scan.hpp"
 
 namespace oto::sim {
 

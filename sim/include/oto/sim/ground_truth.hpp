@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <vector>
 
+#include "oto/core/voxel_grid.hpp"
 #include "oto/sim/lidar.hpp"
 #include "oto/sim/terrain.hpp"
-#include "oto/types/voxel_grid.hpp"
 
 namespace oto::sim {
 

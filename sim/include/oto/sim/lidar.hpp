@@ -5,8 +5,8 @@
 #include <random>
 #include <vector>
 
+#include "oto/core/scan.hpp"
 #include "oto/sim/raycaster.hpp"
-#include "oto/types/scan.hpp"
 
 namespace oto::sim {
 

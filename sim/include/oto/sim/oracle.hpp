@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "oto/planner/atsp.hpp"
+#include "oto/atsp/atsp.hpp"
+#include "oto/core/pose.hpp"
 #include "oto/sim/reachable_ground.hpp"
 #include "oto/sim/scenario.hpp"
-#include "oto/types/pose.hpp"
 
 namespace oto::sim {
 
@@ -105,7 +105,7 @@ class KnownMapOracle {
     // is only a safety cap, hitting it is an error (the tour would depend on
     // the machine's speed). 60 s: the maze's 1134 nodes take 1.2 s with the
     // default kicks on a shared core, indoor's 646 nodes 0.5 s.
-    int atsp_max_kicks = -1;  // -1: planner::AtspSolver::default_kicks(n)
+    int atsp_max_kicks = -1;  // -1: atsp::AtspSolver::default_kicks(n)
     double atsp_time_budget_ms = 60000.0;
     uint64_t atsp_seed = 1;
     int threads =

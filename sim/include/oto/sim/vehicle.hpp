@@ -5,8 +5,8 @@
 #include <optional>
 #include <vector>
 
+#include "oto/core/pose.hpp"
 #include "oto/sim/terrain.hpp"
-#include "oto/types/pose.hpp"
 
 namespace oto::sim {
 

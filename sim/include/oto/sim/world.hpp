@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "oto/types/pose.hpp"
+#include "oto/core/pose.hpp"
 
 namespace oto::sim {
 

@@ -1,0 +1,44 @@
+# The programs: the only place where the simulator, the robot side and I/O meet.
+
+# Helpers every program shares (usage errors, seeds, the cache folder).
+add_library(oto_app_common INTERFACE)
+target_include_directories(oto_app_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
+
+# oto_explore: one run. Planner parameters from the run's YAML files.
+add_library(oto_app_config explore/planner_config.cpp)
+target_include_directories(oto_app_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/explore)
+target_link_libraries(oto_app_config PUBLIC oto_sim oto_planners oto_app_common PRIVATE yaml-cpp oto_warnings)
+
+add_executable(oto_explore explore/oto_explore.cpp)
+target_link_libraries(oto_explore PRIVATE oto_app_config oto_sim oto_render oto_oracle oto_planners oto_warnings)
+
+# oto_bench: the benchmark harness. It starts oto_explore as child processes
+# and reads the folders they write, so it links neither the simulator nor the
+# planners. The repository (worlds/, configs/, results/, scripts/plot_bench.py)
+# is found through OTO_SOURCE_DIR (or --repo).
+add_executable(oto_bench
+  bench/oto_bench.cpp
+  bench/bench_json.cpp
+  bench/bench_layout.cpp
+  bench/bench_cap.cpp
+  bench/bench_spec.cpp
+  bench/bench_process.cpp
+  bench/bench_progress.cpp
+  bench/bench_run.cpp
+  bench/bench_merge.cpp
+  bench/bench_report.cpp
+  bench/bench_check.cpp
+  bench/bench_runlog.cpp
+)
+target_compile_definitions(oto_bench PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(oto_bench PRIVATE oto_app_common oto_warnings)
+# Its default --oto-explore is the oto_explore beside it.
+add_dependencies(oto_bench oto_explore)
+
+# Tools: a world's ground truth, the world generator, the ATSP solver.
+add_executable(oto_groundtruth tools/oto_groundtruth.cpp)
+target_link_libraries(oto_groundtruth PRIVATE oto_sim oto_app_common oto_warnings)
+add_executable(oto_worldgen tools/oto_worldgen.cpp)
+target_link_libraries(oto_worldgen PRIVATE oto_worldgen_lib oto_warnings)
+add_executable(oto_tsp tools/oto_tsp.cpp)
+target_link_libraries(oto_tsp PRIVATE oto_atsp oto_warnings)

@@ -1,0 +1,275 @@
+#include "oto/perception/traversability.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+namespace oto::perception {
+
+void TraversabilityMap::Config::validate() const {
+  if (!(body_height_m > 0.0 && body_height_m < 10.0)) throw std::invalid_argument("body_height_m: must be in (0, 10)");
+  if (!(footprint_radius_m > 0.0)) throw std::invalid_argument("footprint_radius_m: must be > 0");
+  if (!(safety_margin_m >= 0.0)) throw std::invalid_argument("safety_margin_m: must be >= 0");
+  if (!(comfort_margin_m >= safety_margin_m && footprint_radius_m + comfort_margin_m <= 2.5))
+    throw std::invalid_argument("comfort_margin_m: must be >= safety_margin_m, footprint + margin <= 2.5 m");
+  if (!(proximity_cost >= 0.0 && proximity_cost <= 100.0))
+    throw std::invalid_argument("proximity_cost: must be in [0, 100]");
+  if (max_step_cells < 0 || max_step_cells > 3) throw std::invalid_argument("max_step_cells: must be in [0, 3]");
+  if (!(floor_fill_m >= 0.0 && floor_fill_m <= 10.0)) throw std::invalid_argument("floor_fill_m: must be in [0, 10]");
+}
+
+TraversabilityMap::TraversabilityMap(const OccupancyMap& map, const Config& config)
+    : map_(map), config_(config) {
+  config_.validate();
+  const double res = map.resolution_m();
+  body_cells_ = std::max(1, static_cast<int>(std::ceil(config_.body_height_m / res - 1e-9)));
+  // Cells that can hold a surface point within the clearance radius of the
+  // column centre (the exact distance is checked against the surface point).
+  clearance_m_ = config_.footprint_radius_m + config_.safety_margin_m;
+  comfort_m_ = config_.footprint_radius_m + config_.comfort_margin_m;
+  const double r = comfort_m_ / res + 0.5 * std::sqrt(2.0);
+  const int n = static_cast<int>(std::ceil(r));
+  for (int dy = -n; dy <= n; ++dy)
+    for (int dx = -n; dx <= n; ++dx)
+      if (dx * dx + dy * dy <= r * r)
+        disk_.push_back({dx, dy, static_cast<int>(std::lround(1e3 * res * std::hypot(dx, dy)))});
+  std::stable_sort(disk_.begin(), disk_.end(), [](const auto& a, const auto& b) { return a[2] < b[2]; });
+  cache_.assign(map.grid().size(), 0);
+  floor_cache_.assign(map.grid().size(), 0);
+  fill_cells_ = static_cast<int>(std::ceil(config_.floor_fill_m / res));
+  for (int dz = -3; dz <= 3; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        step_m_[(dx + 1) + 3 * (dy + 1) + 9 * (dz + 3)] = res * std::sqrt(dx * dx + dy * dy + dz * dz);
+  // The penalty depends on the cell only through its cache code (clearance
+  // in cm): a table makes the A* inner loop a lookup.
+  const double span = comfort_m_ - clearance_m_;
+  for (int code = 0; code < 256; ++code) {
+    const double clearance = code >= 2 ? 0.01 * (code - 2) : 0.0;
+    penalty_by_code_[code] =
+        span <= 0.0 ? 0.0 : config_.proximity_cost * std::clamp((comfort_m_ - clearance) / span, 0.0, 1.0);
+  }
+}
+
+void TraversabilityMap::invalidate() {
+  std::fill(cache_.begin(), cache_.end(), 0);
+  std::fill(floor_cache_.begin(), floor_cache_.end(), 0);
+}
+
+void TraversabilityMap::note_last_insert() {
+  noted_changes_.insert(noted_changes_.end(), map_.last_changes().begin(), map_.last_changes().end());
+  noted_changes_.insert(noted_changes_.end(), map_.surface_changes().begin(), map_.surface_changes().end());
+}
+
+void TraversabilityMap::refresh() {
+  invalidate(noted_changes_);
+  noted_changes_.clear();
+}
+
+void TraversabilityMap::invalidate(const std::vector<size_t>& changed_cells) {
+  // The read sets, inverted. compute_floor(c) reads layers z-1..z+2 of c's
+  // column and of the columns up to fill_cells_ away along x and along y;
+  // compute_clearance(c) reads is_floor(c), the floors of its 8 neighbours
+  // (support, max_step_cells up or down) and the states and surface points of
+  // the disk_ columns from 1 + max_step_cells to body_cells_ above c.
+  const auto& g = map_.grid();
+  floors_dropped_.clear();
+  auto drop_floor = [&](int64_t x, int64_t y, int64_t z) {
+    if (!g.contains_local(x, y, z)) return;
+    const size_t i = g.index_of_local(x, y, z);
+    if (floor_cache_[i] == 0) return;  // never computed: nothing cached read it
+    floor_cache_[i] = 0;
+    floors_dropped_.push_back(i);
+  };
+  auto drop_clearance = [&](int64_t x, int64_t y, int64_t z) {
+    if (g.contains_local(x, y, z)) cache_[g.index_of_local(x, y, z)] = 0;
+  };
+  for (size_t cell : changed_cells) {
+    const auto l = g.local(cell);
+    for (int64_t z = l.z() - 2; z <= l.z() + 1; ++z)
+      for (int k = -fill_cells_; k <= fill_cells_; ++k) {
+        drop_floor(l.x() + k, l.y(), z);
+        if (k != 0) drop_floor(l.x(), l.y() + k, z);
+      }
+    for (const auto& d : disk_)
+      for (int dz = 1 + config_.max_step_cells; dz <= body_cells_; ++dz)
+        drop_clearance(l.x() - d[0], l.y() - d[1], l.z() - dz);
+  }
+  const int ms = config_.max_step_cells;
+  for (size_t cell : floors_dropped_) {
+    const auto l = g.local(cell);
+    for (int dz = -ms; dz <= ms; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) drop_clearance(l.x() + dx, l.y() + dy, l.z() + dz);
+  }
+}
+
+bool TraversabilityMap::is_known_floor(int64_t x, int64_t y, int64_t z) const {
+  return map_.state_local(x, y, z) == CellState::kOccupied && map_.state_local(x, y, z + 1) == CellState::kFree;
+}
+
+bool TraversabilityMap::is_floor(size_t cell) const {
+  uint8_t& c = floor_cache_[cell];
+  if (c == 0) c = compute_floor(cell) ? 2 : 1;
+  return c == 2;
+}
+
+bool TraversabilityMap::compute_floor(size_t cell) const {
+  const auto l = map_.grid().local(cell);
+  const CellState s = map_.state(cell);
+  if (s == CellState::kOccupied) return map_.state_local(l.x(), l.y(), l.z() + 1) == CellState::kFree;
+  if (map_.state_local(l.x(), l.y(), l.z() + 1) == CellState::kOccupied) return false;
+  // A cell without a return between floor cells of the same layer counts as
+  // floor: the LiDAR leaves a blind disc around the vehicle (the -15° beam
+  // meets the floor 2.8 m out), sees floors in rings, and its grazing rays
+  // cross the top of floor cells before they hit the floor further on, which
+  // marks those cells free. Known floor must lie within fill_cells on both
+  // sides along x or along y (interpolate, never extrapolate), and the cell
+  // below must not be free: where rays went down through the layer there is
+  // a real opening (a deck edge, a ramp well).
+  auto drop = [&](int64_t x, int64_t y) {
+    return map_.state_local(x, y, l.z()) == CellState::kFree && map_.state_local(x, y, l.z() - 1) == CellState::kFree;
+  };
+  if (drop(l.x(), l.y())) return false;
+  // On a ramp the rings leave gaps whose far side is a layer up or down
+  // (ramp_0 of the garage: a 2.4 m gap between floor at z and at z + 1 kept
+  // GBP at its foot). An unseen cell under known free air, with nothing
+  // known below it, is floor when known floor of its layer lies on one side
+  // and known floor a layer up or down on the other.
+  const bool may_slope = s == CellState::kUnknown && map_.state_local(l.x(), l.y(), l.z() + 1) == CellState::kFree &&
+                         map_.state_local(l.x(), l.y(), l.z() - 1) == CellState::kUnknown;
+  // The layer offset (0, +1, -1) of the first known floor along (dx, dy).
+  auto floor_along = [&](int dx, int dy) -> std::optional<int> {
+    for (int k = 1; k <= fill_cells_; ++k) {
+      const int64_t x = l.x() + dx * k, y = l.y() + dy * k;
+      if (is_known_floor(x, y, l.z())) return 0;
+      if (may_slope && is_known_floor(x, y, l.z() + 1)) return 1;
+      if (may_slope && is_known_floor(x, y, l.z() - 1)) return -1;
+      if (drop(x, y)) return std::nullopt;
+    }
+    return std::nullopt;
+  };
+  auto bridged = [&](int dx, int dy) {
+    const auto a = floor_along(dx, dy), b = floor_along(-dx, -dy);
+    return a && b && (*a == 0 || *b == 0);
+  };
+  return bridged(1, 0) || bridged(0, 1);
+}
+
+uint8_t TraversabilityMap::compute_code(size_t cell) const {
+  const double clearance = compute_clearance(cell);
+  return clearance > 0.0 ? static_cast<uint8_t>(2 + std::lround(100.0 * clearance)) : 1;
+}
+
+double TraversabilityMap::clearance_m(size_t cell) const {
+  const uint8_t c = cached(cell);
+  return c >= 2 ? 0.01 * (c - 2) : 0.0;
+}
+
+
+bool TraversabilityMap::supported(size_t cell) const {
+  // The footprint must stand on floor all round, not on the top of a wall:
+  // every 8-neighbour has floor at the same height or a step up or down
+  // (the nearest to the cell's height counts). And the floor round it spans
+  // at most one step: a stray hit at a box's corner, one cell up, is floor
+  // between the ground and the box top, a step below and above it, and made
+  // a staircase onto a 0.64 m crate (TARE on the maze, seed 2, t = 637 s).
+  // A ramp of up to 26° rises less than a cell over the 3 x 3 cells.
+  const auto l = map_.grid().local(cell);
+  const auto& g = map_.grid();
+  int lowest = 0, highest = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      std::optional<int> found;
+      for (int k = 0; k <= 2 * config_.max_step_cells && !found; ++k) {
+        const int dz = nearest_first_offset(k);
+        if (g.contains_local(l.x() + dx, l.y() + dy, l.z() + dz) &&
+            is_floor(g.index_of_local(l.x() + dx, l.y() + dy, l.z() + dz)))
+          found = dz;
+      }
+      if (!found) return false;
+      lowest = std::min(lowest, *found);
+      highest = std::max(highest, *found);
+    }
+  return highest - lowest <= config_.max_step_cells;
+}
+
+double TraversabilityMap::compute_clearance(size_t cell) const {
+  if (!is_floor(cell)) return 0.0;
+  const auto l = map_.grid().local(cell);
+  // Occupied cells up to one step above the floor are ground (a ramp rising
+  // into the next layer, a kerb); above that they are obstacles.
+  const Eigen::Vector2d centre = map_.center_W(cell).head<2>();
+  const auto& g = map_.grid();
+  double nearest = comfort_m_;
+  const double half_diag = 0.5 * std::sqrt(2.0) * map_.resolution_m();
+  // disk_ is sorted by distance: stop once no column can hold a closer point.
+  for (const auto& d : disk_) {
+    if (d[2] * 1e-3 - half_diag >= nearest) break;
+    for (int dz = 1 + config_.max_step_cells; dz <= body_cells_; ++dz) {
+      const int64_t x = l.x() + d[0], y = l.y() + d[1], z = l.z() + dz;
+      if (map_.state_local(x, y, z) != CellState::kOccupied) continue;
+      const double dist = (map_.surface_W(g.index_of_local(x, y, z)).head<2>() - centre).norm();
+      if (dist < clearance_m_) return 0.0;
+      nearest = std::min(nearest, dist);
+    }
+  }
+  if (config_.require_support && !supported(cell)) return 0.0;
+  return std::max(nearest, 0.01);  // traversable cells never read as 0
+}
+
+bool TraversabilityMap::on_ground_of_size(size_t cell, size_t min_cells) const {
+  if (!is_traversable(cell)) return false;
+  if (bfs_stamp_.size() != cache_.size()) bfs_stamp_.assign(cache_.size(), 0);
+  if (++bfs_generation_ == 0) {  // wrapped: clear the stamps once
+    std::fill(bfs_stamp_.begin(), bfs_stamp_.end(), 0);
+    bfs_generation_ = 1;
+  }
+  std::vector<size_t> queue{cell};
+  bfs_stamp_[cell] = bfs_generation_;
+  for (size_t head = 0; head < queue.size() && queue.size() < min_cells; ++head)
+    for_each_neighbour(queue[head], [&](size_t n, double) {
+      if (bfs_stamp_[n] == bfs_generation_) return;
+      bfs_stamp_[n] = bfs_generation_;
+      queue.push_back(n);
+    });
+  return queue.size() >= min_cells;
+}
+
+std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, double max_drop_m,
+                                                    double radius_m) const {
+  const auto& g = map_.grid();
+  const auto l = map_.local_W(p_W);
+  const auto drop = static_cast<int64_t>(std::ceil(max_drop_m / map_.resolution_m()));
+  auto column = [&](int64_t x, int64_t y) -> std::optional<size_t> {
+    for (int64_t z = l.z(); z >= l.z() - drop; --z)
+      if (g.contains_local(x, y, z) && is_traversable(g.index_of_local(x, y, z))) return g.index_of_local(x, y, z);
+    return std::nullopt;
+  };
+  if (auto c = column(l.x(), l.y())) return c;
+  const auto n = static_cast<int>(std::ceil(radius_m / map_.resolution_m()));
+  if (n <= 0) return std::nullopt;
+  for (const auto& [dx, dy] : disc_by_distance(n))
+    if (auto c = column(l.x() + dx, l.y() + dy)) return c;
+  return std::nullopt;
+}
+
+const std::vector<std::array<int, 2>>& TraversabilityMap::disc_by_distance(int n) const {
+  if (static_cast<size_t>(n) >= disc_by_distance_.size()) disc_by_distance_.resize(n + 1);
+  std::vector<std::array<int, 2>>& disc = disc_by_distance_[n];
+  if (disc.empty()) {
+    for (int dy = -n; dy <= n; ++dy)
+      for (int dx = -n; dx <= n; ++dx)
+        if (const int d2 = dx * dx + dy * dy; d2 > 0 && d2 <= n * n) disc.push_back({dx, dy});
+    // Stable: equal distances keep row order (dy, then dx), the tie-break of
+    // a scan over the square that keeps the first nearest column.
+    std::stable_sort(disc.begin(), disc.end(), [](const auto& a, const auto& b) {
+      return a[0] * a[0] + a[1] * a[1] < b[0] * b[0] + b[1] * b[1];
+    });
+  }
+  return disc;
+}
+
+}  // namespace oto::perception

@@ -1,0 +1,140 @@
+#pragma once
+// The hierarchical exploration planner (TARE's structure): a local horizon of
+// viewpoints covered by an ATSP tour, a global tour over exploring subspaces
+// priced on the roadmap of visited poses, joined into one path for the
+// vehicle. Fed only with scans and the robot's own pose.
+
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "oto/atsp/atsp.hpp"
+#include "oto/core/pose.hpp"
+#include "oto/core/scan.hpp"
+#include "oto/perception/blocked_sight_cache.hpp"
+#include "oto/perception/frontier.hpp"
+#include "oto/perception/graph_search.hpp"
+#include "oto/perception/occupancy_map.hpp"
+#include "oto/perception/roadmap.hpp"
+#include "oto/perception/traversability.hpp"
+#include "oto/planners/oto/enclosed_region.hpp"
+#include "oto/planners/oto/frontier_tracker.hpp"
+#include "oto/planners/oto/viewpoint_evaluation.hpp"
+#include "oto/planners/oto/viewpoint_refinement.hpp"
+#include "oto/planners/planner.hpp"
+#include "oto/planners/tare/frontier_inspection.hpp"
+#include "oto/planners/tare/subspaces.hpp"
+#include "oto/planners/tare/surface_coverage.hpp"
+#include "oto/planners/tare/viewpoint_commitment.hpp"
+#include "oto/planners/tare/viewpoint_selection.hpp"
+#include "oto/planners/tare/viewpoints.hpp"
+
+namespace oto::planners::tare {
+
+// OTO's contributions on top of TARE (paper §III); all off is TARE.
+struct OtoConfig {
+  bool selective_frontiers = false;  // §III-A: frontiers updated from the changed cells only
+  oto::EvaluationConfig evaluation;       // §III-B: c_r (enclosed sub-regions), c_l, c_d
+  oto::EnclosedRegionDetector::Config enclosed;  // Algorithm 1 (used when evaluation.enclosed_cost)
+  // Algorithm 1 is re-run once the robot is this far from where it last ran
+  // (or after enclosed_redetect_s): the walls around a robot standing still
+  // do not change, and each run costs milliseconds.
+  double enclosed_redetect_m = 1.0;
+  double enclosed_redetect_s = 5.0;
+  bool refinement = false;           // §III-C: Algorithm 2
+  oto::RefinementConfig refine;
+  bool any() const { return selective_frontiers || evaluation.any() || refinement; }
+  void validate() const;
+};
+
+struct ExplorationConfig {
+  perception::OccupancyMap::Config map;
+  perception::TraversabilityMap::Config traversability;
+  SurfaceCoverage::Config coverage;
+  ViewpointConfig viewpoints;
+  SelectionConfig selection;
+  Subspaces::Config subspaces;
+  perception::Roadmap::Config roadmap;
+  atsp::AtspSolver::Config atsp;
+  FrontierInspection::Config inspection;
+  ViewpointCommitment::Config commitment;
+  double frontier_window_m = 60.0;    // full-map frontier detection window (TARE: rolling grid)
+  int frontier_cluster_min_cells = 8;
+  int local_tour_kicks = 150;         // ATSP effort per local tour (10 tours per cycle)
+  // ATSP effort for the global tour over exploring subspaces (n ~ 30-70 in
+  // the garage), of which only the first goal steers the robot. On the 8960
+  // global problems with n > 12 of garage runs (oto and tare, seed 1), 200
+  // kicks found tours as cheap as the solver's default 500 + 20 n, with the
+  // same first goal, in every one, at a sixth of the time (other seeds do
+  // meet tours it orders differently: 4 of 60 garage trials took another
+  // route in session 18's bench). -1: the solver's default.
+  int global_tour_kicks = 200;
+  OtoConfig oto;
+  // Also run TARE's full window detector each cycle, only to time it (and,
+  // with selective updating, to count disagreements): it steers nothing.
+  bool measure_full_frontier = false;
+  uint64_t seed = 1;
+  void validate() const;
+};
+
+class ExplorationPlanner : public Planner {
+ public:
+  ExplorationPlanner(const ExplorationConfig& config, const Pose2_5& start);
+
+  void add_scan(const Scan& scan) override;
+  PlanResult plan(const Pose2_5& robot, double t_s) override;
+
+  const perception::OccupancyMap& map() const override { return map_; }
+  const perception::TraversabilityMap& traversability() const { return trav_; }
+  const Subspaces& subspaces() const { return subspaces_; }
+  const std::vector<size_t>& frontier_cells() const { return frontiers_; }
+  const FrontierInspection& inspection() const { return inspection_; }
+
+ private:
+  void update_frontiers(const Eigen::Vector3d& robot_W, PlanResult& result);
+  // OTO's evaluation: per-viewpoint costs (c_r from the enclosed boxes).
+  std::vector<oto::ViewpointCosts> evaluate(const LocalViewpoints& local, const Pose2_5& robot, double t_s,
+                                       PlanResult& result);
+  std::optional<Path> path_through(const std::vector<size_t>& floor_cells);
+  // The robot's floor component shrank to a pocket (the map refined the
+  // obstacles it drove between: cars of a parking bay): a way out to the
+  // main ground with the bare footprint clearance, if there is one.
+  std::optional<Path> escape_path(const Eigen::Vector3d& robot_W);
+  Path smooth(const std::vector<size_t>& cells) const;
+
+  ExplorationConfig config_;
+  perception::OccupancyMap map_;
+  perception::TraversabilityMap trav_;
+  perception::TraversabilityMap escape_trav_;  // trav_ with the safety margin cut to kEscapeMargin_m
+  static constexpr double kEscapeMargin_m = 0.03;
+  static constexpr size_t kPocketCells = 100;       // 9 m²: the robot's component is a pocket
+  static constexpr size_t kMainGroundCells = 2000;  // 180 m²: where an escape leads
+  perception::PathSearch search_;
+  SurfaceCoverage coverage_;
+  Subspaces subspaces_;
+  perception::Roadmap roadmap_;
+  atsp::AtspSolver solver_;
+  atsp::AtspSolver local_solver_;
+  perception::BlockedSightCache blocked_sight_;  // across cycles; exact (see its header)
+  std::mt19937_64 rng_;
+  static constexpr int kGiveUpCycles = 3;
+  std::unordered_map<size_t, int> seen_from_robot_;  // target cell -> cycles seen from the robot
+  std::vector<size_t> frontiers_;  // sorted grid indices
+  FrontierInspection inspection_;  // frontiers looked at from close by no longer keep subspaces open
+  oto::FrontierTracker tracker_;                // selective updating
+  std::vector<size_t> changed_since_plan_;            // map changes the tracker has not seen
+  std::vector<size_t> occupancy_changed_since_plan_;  // ... of them, those into or out of occupied
+  oto::EnclosedRegionDetector enclosed_detector_;
+  oto::EnclosedRegionMemory enclosed_regions_;
+  std::optional<Eigen::Vector3d> last_detection_W_;
+  double last_detection_s_ = 0.0;
+  ViewpointCommitment commitment_;  // the local tour's first viewpoint being driven to
+  std::vector<Eigen::Vector3d> track_since_plan_W_;  // base positions at the scans since the last plan
+  std::optional<size_t> global_commit_;  // subspace being driven to in global mode
+  double global_commit_time_s_ = 0.0;
+};
+
+}  // namespace oto::planners::tare

@@ -1,0 +1,46 @@
+#pragma once
+// TARE's local selection: a randomized greedy set cover of the targets by the
+// candidate viewpoints, repeated several times; each cover is ordered by the
+// ATSP solver from the robot (optionally ending at an exit point toward the
+// global goal), and the shortest tour is kept.
+
+#include <functional>
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "oto/atsp/atsp.hpp"
+#include "oto/planners/tare/viewpoints.hpp"
+
+namespace oto::planners::tare {
+
+struct SelectionConfig {
+  int tries = 10;               // TARE: 10
+  int random_pool = 3;          // later tries pick uniformly among the best few
+  double min_gain = 15.0;       // stop covering when the best marginal gain (cells) falls below
+  void validate() const;
+};
+
+// Utility used to rank candidates: TARE ranks by raw gain; OTO re-weights it
+// by its costs (viewpoint_evaluation.hpp). Arguments: the viewpoint's index
+// in LocalViewpoints::viewpoints and its marginal gain.
+using UtilityFn = std::function<double(int viewpoint, double marginal_gain)>;
+
+struct LocalTour {
+  std::vector<int> viewpoints;  // indices into LocalViewpoints::viewpoints, in visiting order
+  double length_m = 0.0;        // robot -> ... (-> exit)
+  double covered_gain = 0.0;
+};
+
+// Costs of the ATSP over the chosen viewpoints (indices into the viewpoint list).
+struct TourCosts {
+  std::function<double(int, int)> between;  // path distance between two viewpoints
+  std::function<double(int)> to_exit;       // to the exit point; empty: open tour
+  std::function<double(int)> from_robot;    // first leg; empty: Viewpoint::path_distance_m
+};
+
+std::optional<LocalTour> select_local_tour(const LocalViewpoints& local, const SelectionConfig& config,
+                                           const UtilityFn& utility, const TourCosts& costs,
+                                           const atsp::AtspSolver& solver, std::mt19937_64& rng);
+
+}  // namespace oto::planners::tare
