@@ -45,6 +45,7 @@ add_subdirectory(core)
 add_subdirectory(solvers/atsp)
 add_subdirectory(perception)
 add_subdirectory(planners)
+add_subdirectory(nav)
 # The simulator (the true world and its judge), then the programs where the two meet.
 add_subdirectory(sim)
 add_subdirectory(apps)

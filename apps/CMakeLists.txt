@@ -4,13 +4,18 @@
 add_library(oto_app_common INTERFACE)
 target_include_directories(oto_app_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
 
+# The robot's software as the simulator runs it: a planner and navigation.
+add_library(oto_robot_stack INTERFACE)
+target_include_directories(oto_robot_stack INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/explore)
+target_link_libraries(oto_robot_stack INTERFACE oto_sim oto_nav oto_planner_api)
+
 # oto_explore: one run. Planner parameters from the run's YAML files.
 add_library(oto_app_config explore/planner_config.cpp)
 target_include_directories(oto_app_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/explore)
-target_link_libraries(oto_app_config PUBLIC oto_sim oto_planners oto_app_common PRIVATE yaml-cpp oto_warnings)
+target_link_libraries(oto_app_config PUBLIC oto_sim oto_planners oto_robot_stack oto_app_common PRIVATE yaml-cpp oto_warnings)
 
 add_executable(oto_explore explore/oto_explore.cpp)
-target_link_libraries(oto_explore PRIVATE oto_app_config oto_sim oto_render oto_oracle oto_planners oto_warnings)
+target_link_libraries(oto_explore PRIVATE oto_app_config oto_sim oto_render oto_oracle oto_planners oto_robot_stack oto_warnings)
 
 # oto_bench: the benchmark harness. It starts oto_explore as child processes
 # and reads the folders they write, so it links neither the simulator nor the

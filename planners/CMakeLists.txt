@@ -57,3 +57,9 @@ target_link_libraries(oto_gbp PUBLIC oto_sampling PRIVATE oto_warnings)
 # Every planner (what apps and tests link).
 add_library(oto_planners INTERFACE)
 target_link_libraries(oto_planners INTERFACE oto_tare oto_oto oto_nbvp oto_gbp)
+
+# A fixed route (a world's route file, or the oracle's route), driven once.
+add_library(oto_route route/src/route_planner.cpp)
+target_include_directories(oto_route PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/route/include)
+target_link_libraries(oto_route PUBLIC oto_planner_api PRIVATE oto_warnings)
+target_link_libraries(oto_planners INTERFACE oto_route)

@@ -10,7 +10,7 @@ add_library(oto_sim
   src/ground_truth_cache.cpp
   src/coverage.cpp
   src/regions.cpp
-  src/route_driver.cpp
+  src/route_file.cpp
   src/simulation.cpp
   src/run_config.cpp
   src/json_writer.cpp
@@ -18,5 +18,5 @@ add_library(oto_sim
   src/scenario.cpp
 )
 target_include_directories(oto_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(oto_sim PUBLIC oto_sim_mesh oto_core Eigen3::Eigen Threads::Threads
+target_link_libraries(oto_sim PUBLIC oto_sim_mesh oto_core oto_nav Eigen3::Eigen Threads::Threads
   PRIVATE embree yaml-cpp oto_warnings)

@@ -25,11 +25,12 @@
 #include "oto/sim/oracle.hpp"
 #include "oto/sim/regions.hpp"
 #include "oto/sim/render.hpp"
-#include "oto/sim/route_driver.hpp"
+#include "oto/planners/route/route_planner.hpp"
+#include "oto/sim/route_file.hpp"
 #include "oto/sim/run_output.hpp"
 #include "oto/sim/scenario.hpp"
 #include "planner_config.hpp"
-#include "planner_driver.hpp"
+#include "robot_stack.hpp"
 
 namespace {
 
@@ -208,25 +209,19 @@ int run(const Args& args) {
     oracle = sim::KnownMapOracle(oracle_config).plan(scenario);
     route = oracle->route;
   }
-  std::unique_ptr<sim::Driver> driver;
-  apps::PlannerDriver* planner_driver = nullptr;
-  if (!is_planner(args.method)) {
-    // route and oracle: drive the route; the run is complete at its end.
-    driver = std::make_unique<sim::RouteDriver>(route);
-  } else {
-    std::unique_ptr<planners::Planner> planner;
-    if (planner_config)
-      planner = std::make_unique<planners::tare::ExplorationPlanner>(*planner_config, scenario.start());
-    else if (nbvp_config)
-      planner = std::make_unique<planners::nbvp::NbvpPlanner>(*nbvp_config, scenario.start());
-    else
-      planner = std::make_unique<planners::gbp::GbpPlanner>(*gbp_config, scenario.start());
-    auto p = std::make_unique<apps::PlannerDriver>(std::move(planner));
-    planner_driver = p.get();
-    driver = std::move(p);
-  }
+  std::unique_ptr<planners::Planner> planner;
+  if (!is_planner(args.method))  // route and oracle: the run is complete at the route's end
+    planner = std::make_unique<planners::route::RoutePlanner>(route);
+  else if (planner_config)
+    planner = std::make_unique<planners::tare::ExplorationPlanner>(*planner_config, scenario.start());
+  else if (nbvp_config)
+    planner = std::make_unique<planners::nbvp::NbvpPlanner>(*nbvp_config, scenario.start());
+  else
+    planner = std::make_unique<planners::gbp::GbpPlanner>(*gbp_config, scenario.start());
+  apps::RobotStack robot(std::move(planner), config.follower);
+  const apps::RobotStack* planner_driver = is_planner(args.method) ? &robot : nullptr;
   const sim::RunResult result =
-      sim::run_simulation(scenario.sim_world(), config.vehicle, config.sim, *driver, args.seed);
+      sim::run_simulation(scenario.sim_world(), config.vehicle, config.sim, robot, args.seed);
 
   sim::RunOutput out(args.out);
   out.write_metrics(result);
@@ -288,7 +283,8 @@ int run(const Args& args) {
   if (planner_driver) out.write_text("planner_cycles.csv", cycles_csv(planner_driver->cycles()));
   out.write_text("summary.json", summary.str() + "\n");
   if (args.render) render(scenario, result, out);
-  if (planner_driver && !args.save_map.empty()) planner_driver->planner().map().save(args.save_map.string());
+  if (planner_driver && !args.save_map.empty() && planner_driver->planner().occupancy_map())
+    planner_driver->planner().occupancy_map()->save(args.save_map.string());
   out.commit();
   std::printf("%s %s seed %llu: %s, %.1f s, %.1f m, coverage %.4f, %d collisions -> %s\n",
               scenario.spec().name.c_str(), args.method.c_str(),

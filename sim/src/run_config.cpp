@@ -1,5 +1,8 @@
 #include "oto/sim/run_config.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "oto/sim/yaml_util.hpp"
 
 namespace oto::sim {
@@ -35,19 +38,19 @@ void read_body(const yaml::Section& s, BodyConfig& c) {
   s.maybe("max_slope_deg", c.max_slope_deg);
 }
 
-void read_vehicle(const yaml::Section& s, VehicleConfig& c) {
+void read_vehicle(const yaml::Section& s, VehicleConfig& c, nav::PathFollower::Config& f) {
   s.allow_only({"max_speed_mps", "max_accel_mps2", "max_yaw_rate_dps", "yaw_gain_per_s",
                 "turn_in_place_heading_error_rad", "full_speed_heading_error_rad", "lookahead_m",
                 "goal_tolerance_m", "corner_speed_mps", "body"});
   s.maybe("max_speed_mps", c.max_speed_mps);
   s.maybe("max_accel_mps2", c.max_accel_mps2);
   s.maybe("max_yaw_rate_dps", c.max_yaw_rate_dps);
-  s.maybe("yaw_gain_per_s", c.yaw_gain_per_s);
-  s.maybe("turn_in_place_heading_error_rad", c.turn_in_place_heading_error_rad);
-  s.maybe("full_speed_heading_error_rad", c.full_speed_heading_error_rad);
-  s.maybe("lookahead_m", c.lookahead_m);
-  s.maybe("goal_tolerance_m", c.goal_tolerance_m);
-  s.maybe("corner_speed_mps", c.corner_speed_mps);
+  s.maybe("yaw_gain_per_s", f.yaw_gain_per_s);
+  s.maybe("turn_in_place_heading_error_rad", f.turn_in_place_heading_error_rad);
+  s.maybe("full_speed_heading_error_rad", f.full_speed_heading_error_rad);
+  s.maybe("lookahead_m", f.lookahead_m);
+  s.maybe("goal_tolerance_m", f.goal_tolerance_m);
+  s.maybe("corner_speed_mps", f.corner_speed_mps);
   if (s.has("body")) read_body(s.section("body"), c.body);
 }
 
@@ -89,12 +92,22 @@ RunConfig load_run_config(const std::vector<std::filesystem::path>& files) {
     const yaml::Section root(yaml::load_file(file), file.string(), "");
     root.allow_only({"lidar", "vehicle", "sim", "ground_truth", "planner"});  // planner: read by the apps
     if (root.has("lidar")) read_lidar(root.section("lidar"), c.lidar);
-    if (root.has("vehicle")) read_vehicle(root.section("vehicle"), c.vehicle);
+    if (root.has("vehicle")) read_vehicle(root.section("vehicle"), c.vehicle, c.follower);
     if (root.has("sim")) read_sim(root.section("sim"), c.sim);
     if (root.has("ground_truth")) read_ground_truth(root.section("ground_truth"), c.ground_truth);
     // Validate after each file so an out-of-range value is blamed on its file.
     validate_in(root, "lidar", c.lidar);
     validate_in(root, "vehicle", c.vehicle);
+    c.follower.max_speed_mps = c.vehicle.max_speed_mps;
+    c.follower.max_accel_mps2 = c.vehicle.max_accel_mps2;
+    c.follower.max_yaw_rate_dps = c.vehicle.max_yaw_rate_dps;
+    try {
+      c.follower.validate();
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      const auto colon = what.find(": ");
+      root.fail("vehicle." + what.substr(0, colon), colon == std::string::npos ? what : what.substr(colon + 2));
+    }
     validate_in(root, "sim", c.sim);
     validate_in(root, "ground_truth", c.ground_truth);
   }

@@ -52,7 +52,7 @@ struct Schedule {
 }  // namespace
 
 RunResult run_simulation(const SimWorld& world, const VehicleConfig& vehicle_config,
-                         const SimConfig& config, Driver& driver, uint64_t seed) {
+                         const SimConfig& config, Robot& robot, uint64_t seed) {
   config.validate();
   const auto wall0 = Clock::now();
   Vehicle vehicle(vehicle_config, *world.terrain, world.start);
@@ -82,23 +82,24 @@ RunResult run_simulation(const SimWorld& world, const VehicleConfig& vehicle_con
       const Eigen::Vector3d origin = st.pose.position_W + Eigen::Vector3d(0, 0, sensor_h);
       const Scan scan = world.lidar->scan(*world.caster, origin, st.pose.yaw_rad, t, rng);
       coverage.add_points(scan.points_W);
-      driver.on_scan(scan, st);
+      robot.on_scan(scan, vehicle.odometry());
       ++r.scans;
       r.metrics.push_back({t, r.distance_m, coverage.explored_volume_m3(), coverage.coverage(), planner_ms});
     }
     if (plans.due(now)) {
       const auto p0 = Clock::now();
-      const DriverCommand cmd = driver.plan({t, st, vehicle.has_path()});
+      const RobotStatus status = robot.plan(t, vehicle.odometry());
       planner_ms = std::chrono::duration<double, std::milli>(Clock::now() - p0).count();
       ++r.planner_calls;
-      if (cmd.status == DriverStatus::kDone) { r.status = RunStatus::kComplete; break; }
-      if (cmd.status == DriverStatus::kStuck) { r.status = RunStatus::kStuck; break; }
-      if (cmd.path) vehicle.set_path(*cmd.path);
+      if (status == RobotStatus::kDone) { r.status = RunStatus::kComplete; break; }
+      if (status == RobotStatus::kStuck) { r.status = RunStatus::kStuck; break; }
     }
     if (now >= cap_us) { r.status = RunStatus::kTimeCap; break; }
 
     const int contacts_before = vehicle.collision_events();
-    if (vehicle.step(dt_us * 1e-6) == StepOutcome::kMoved && first_move_us < 0) first_move_us = now;
+    const double dt_s = dt_us * 1e-6;
+    const VelocityCommand command = robot.control(vehicle.odometry(), dt_s);
+    if (vehicle.step(command, dt_s) == StepOutcome::kMoved && first_move_us < 0) first_move_us = now;
     if (vehicle.collision_events() != contacts_before)
       r.collision_events.push_back({t, vehicle.state().pose.position_W});
     const Eigen::Vector3d& p = vehicle.state().pose.position_W;

@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
-#include <stdexcept>
 
 #include "oto/sim/errors.hpp"
 
@@ -18,29 +16,6 @@ double wrap_angle(double a) {
   return a;
 }
 
-Eigen::Vector2d xy(const Eigen::Vector3d& p) { return p.head<2>(); }
-
-// Parameter of the closest point on segment a-b to p, clamped to [0, 1].
-double project(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len_sq = ab.squaredNorm();
-  if (len_sq < 1e-12) return 1.0;
-  return std::clamp((p - a).dot(ab) / len_sq, 0.0, 1.0);
-}
-
-// Turn angle of the path at vertex k (0 at the ends).
-double turn_at(const std::vector<Eigen::Vector3d>& w, size_t k) {
-  if (k == 0 || k + 1 >= w.size()) return 0.0;
-  const Eigen::Vector2d d_in = xy(w[k]) - xy(w[k - 1]), d_out = xy(w[k + 1]) - xy(w[k]);
-  return std::acos(std::clamp(d_in.normalized().dot(d_out.normalized()), -1.0, 1.0));
-}
-
-// How close the vehicle comes to a sharp corner before it turns.
-constexpr double kCornerReach_m = 0.1;
-// A new path is taken at once when the vehicle is at most this much faster
-// than the path's initial turn allows.
-constexpr double kSwitchSlack_mps = 0.1;
-
 }  // namespace
 
 void VehicleConfig::validate() const {
@@ -50,19 +25,6 @@ void VehicleConfig::validate() const {
     throw ConfigValueError("max_accel_mps2", "must be in (0, 100]");
   if (!(max_yaw_rate_dps > 0.0 && max_yaw_rate_dps <= 1000.0))
     throw ConfigValueError("max_yaw_rate_dps", "must be in (0, 1000]");
-  if (!(yaw_gain_per_s > 0.0 && yaw_gain_per_s <= 40.0))
-    throw ConfigValueError("yaw_gain_per_s", "must be in (0, 40]");
-  if (!(full_speed_heading_error_rad >= 0.0 && full_speed_heading_error_rad < std::numbers::pi))
-    throw ConfigValueError("full_speed_heading_error_rad", "must be in [0, pi)");
-  if (!(turn_in_place_heading_error_rad > full_speed_heading_error_rad &&
-        turn_in_place_heading_error_rad <= std::numbers::pi))
-    throw ConfigValueError("turn_in_place_heading_error_rad",
-                           "must be in (full_speed_heading_error_rad, pi]");
-  if (!(lookahead_m > 0.0 && lookahead_m <= 10.0)) throw ConfigValueError("lookahead_m", "must be in (0, 10]");
-  if (!(goal_tolerance_m > 0.0 && goal_tolerance_m <= 5.0))
-    throw ConfigValueError("goal_tolerance_m", "must be in (0, 5]");
-  if (!(corner_speed_mps > 0.0 && corner_speed_mps <= max_speed_mps))
-    throw ConfigValueError("corner_speed_mps", "must be in (0, max_speed_mps]");
   try {
     body.validate();
   } catch (const ConfigValueError& e) {
@@ -76,205 +38,27 @@ Vehicle::Vehicle(const VehicleConfig& config, const Terrain& terrain, const Pose
   state_.pose = start;
 }
 
-Vehicle::Track Vehicle::make_track(const Path& path, bool moved_since_planned) const {
-  Track t;
-  const auto& in = path.waypoints_W;
-  if (in.empty()) return t;
-  // Start from where the vehicle is, so the first segment is well defined.
-  auto& w = t.path.waypoints_W;
-  const Eigen::Vector2d p = xy(state_.pose.position_W);
-  w.push_back(state_.pose.position_W);
-  // Waypoints within half a lookahead of the vehicle are where it already is.
-  size_t next = 0;  // first waypoint still to be driven to
-  if (!moved_since_planned) {
-    // A planner starts its path at the centre of the robot's cell: joining
-    // it there would mean a turn on the spot towards a point a few cm behind.
-    while (next + 1 < in.size() && (xy(in[next]) - p).norm() < 0.5 * config_.lookahead_m) ++next;
-  } else {
-    // The vehicle braked on past the start of a path that waited: it joins
-    // the path at the closest point of its first stretch (as long as the
-    // vehicle is from the start, plus half a lookahead), first driving there
-    // if it is off by more than a corner's reach. Steering straight for the
-    // first waypoint beyond cut across ground the planner never checked (GBP
-    // on the maze, seed 2, t = 702 s: up to 0.3 m off the planned leg, into a
-    // wall corner); looking only at the waypoints within half a lookahead
-    // sent a vehicle that had braked further than that back to the start, a
-    // swing behind it (OTO on the garage, seed 8, t = 2916 s: into a car).
-    // The stretch ends early so that the return leg of a path doubling back
-    // is not joined before its turning point.
-    const double stretch_m = (xy(in[0]) - p).norm() + 0.5 * config_.lookahead_m;
-    double join_dist = std::numeric_limits<double>::infinity();
-    Eigen::Vector3d join = in[0];
-    double along = 0.0;  // path length from the start to in[k]
-    for (size_t k = 0; k + 1 < in.size() && along <= stretch_m; ++k) {
-      const Eigen::Vector3d q = in[k] + project(p, xy(in[k]), xy(in[k + 1])) * (in[k + 1] - in[k]);
-      const double d = (xy(q) - p).norm();
-      if (d < join_dist) {
-        join_dist = d;
-        join = q;
-        next = k + 1;
-      }
-      along += (xy(in[k + 1]) - xy(in[k])).norm();
-    }
-    if (next > 0 && join_dist > kCornerReach_m) w.push_back(join);
-  }
-  for (size_t i = next; i < in.size(); ++i)
-    if ((xy(in[i]) - xy(w.back())).norm() > 1e-6) w.push_back(in[i]);
-  if (w.size() < 2) return Track{};
-  t.cumulative_m.assign(1, 0.0);
-  for (size_t i = 1; i < w.size(); ++i) t.cumulative_m.push_back(t.cumulative_m.back() + (xy(w[i]) - xy(w[i - 1])).norm());
-  return t;
+Odometry Vehicle::odometry() const {
+  Odometry o;
+  o.pose = state_.pose;
+  o.speed_mps = state_.speed_mps;
+  o.yaw_rate_rps = state_.yaw_rate_rps;
+  o.commanded_speed_mps = commanded_speed_mps_;
+  o.contact = last_step_refused_;
+  return o;
 }
 
-void Vehicle::set_path(const Path& path) {
-  Track next = make_track(path, false);
-  pending_.reset();
-  // A new path that turns away from the heading is not taken faster than the
-  // turn allows: the vehicle brakes along the path it is on (which was clear)
-  // and switches once it is slow enough, instead of swinging wide at speed.
-  if (!next.empty() && !track_.empty() && state_.speed_mps > speed_for_turn(next) + kSwitchSlack_mps) {
-    pending_ = Pending{std::move(next), path};
-    return;
-  }
-  track_ = std::move(next);
-}
-
-double Vehicle::speed_for_heading_error(double err) const {
-  const double full = config_.full_speed_heading_error_rad;
-  const double stop = config_.turn_in_place_heading_error_rad;
-  return config_.max_speed_mps * std::clamp((stop - std::abs(err)) / (stop - full), 0.0, 1.0);
-}
-
-double Vehicle::speed_for_turn(Track& t) const {
-  return std::max(config_.corner_speed_mps, speed_for_heading_error(heading_error(guidance(t).carrot)));
-}
-
-double Vehicle::heading_error(const Eigen::Vector2d& carrot) const {
-  const Eigen::Vector2d d = carrot - xy(state_.pose.position_W);
-  return wrap_angle(std::atan2(d.y(), d.x()) - state_.pose.yaw_rad);
-}
-
-void Vehicle::advance_projection(Track& t) const {
-  const auto& w = t.path.waypoints_W;
-  const Eigen::Vector2d p = xy(state_.pose.position_W);
-  auto dist = [&](size_t s) {
-    const double u = project(p, xy(w[s]), xy(w[s + 1]));
-    return (xy(w[s]) + u * (xy(w[s + 1]) - xy(w[s])) - p).norm();
-  };
-  while (t.segment + 2 < w.size()) {
-    const double u = project(p, xy(w[t.segment]), xy(w[t.segment + 1]));
-    // Move on when past the segment's end, close to its end vertex (a path
-    // that reverses onto itself would otherwise keep the carrot flipping
-    // around that vertex), or, at a gentle vertex, when the next segment is
-    // strictly closer (never jump over a stretch that doubles back). A sharp
-    // vertex is driven to: the legs of a reversal lie on one line, so the
-    // return leg can be a few mm nearer long before the vertex, and taking it
-    // there means turning round at speed.
-    const bool sharp = turn_at(w, t.segment + 1) > config_.full_speed_heading_error_rad;
-    const double reach = sharp ? kCornerReach_m : 0.5 * config_.lookahead_m;
-    const bool near_end = (xy(w[t.segment + 1]) - p).norm() < reach;
-    const bool next_closer = !sharp && dist(t.segment + 1) < dist(t.segment) - 1e-9;
-    if (u >= 1.0 || near_end || next_closer) {
-      ++t.segment;
-    } else {
-      break;
-    }
-  }
-}
-
-Vehicle::Guidance Vehicle::guidance(Track& t) const {
-  advance_projection(t);
-  const auto& w = t.path.waypoints_W;
-  const size_t s = t.segment;
-  const Eigen::Vector2d p = xy(state_.pose.position_W);
-  const Eigen::Vector2d a = xy(w[s]), b = xy(w[s + 1]);
-  const Eigen::Vector2d proj = a + project(p, a, b) * (b - a);
-
-  Guidance g;
-  g.speed_limit_mps = config_.max_speed_mps;
-  const double v_max = config_.max_speed_mps, acc = config_.max_accel_mps2;
-  const double preview_m = v_max * v_max / (2.0 * acc) + 2.0 * config_.lookahead_m;
+StepOutcome Vehicle::step(const VelocityCommand& command, double dt_s) {
+  if (command.hold) return StepOutcome::kIdle;
   const double w_max = config_.max_yaw_rate_dps * std::numbers::pi / 180.0;
-  bool carrot_set = false;
-  double along = (b - proj).norm();  // path distance from the projection to vertex s+1
-  for (size_t k = s + 1; k < w.size(); ++k) {
-    const double prev_along = k == s + 1 ? 0.0 : along - (xy(w[k]) - xy(w[k - 1])).norm();
-    if (!carrot_set && along >= config_.lookahead_m) {
-      const Eigen::Vector2d from = k == s + 1 ? proj : xy(w[k - 1]);
-      const Eigen::Vector2d dir = (xy(w[k]) - from).normalized();
-      g.carrot = from + dir * (config_.lookahead_m - prev_along);
-      carrot_set = true;
-    }
-    const double turn = turn_at(w, k);
-    if (!carrot_set && turn > config_.full_speed_heading_error_rad) {
-      // The carrot does not round a corner the path did not round itself
-      // (planned paths get arcs where there is room): the vehicle drives to
-      // the vertex, slowed for the turn, and turns there. Rounding it would
-      // cut the corner by up to a lookahead, into a door jamb or a car.
-      g.carrot = xy(w[k]);
-      carrot_set = true;
-    }
-    if (k + 1 < w.size() && along < preview_m) {
-      // Slow down before sharp corners so the turn fits the yaw-rate limit.
-      const double full = config_.full_speed_heading_error_rad;
-      const double stop = config_.turn_in_place_heading_error_rad;
-      const double frac = std::clamp((stop - turn) / (stop - full), 0.0, 1.0);
-      double v_corner = config_.corner_speed_mps + frac * (v_max - config_.corner_speed_mps);
-      // On a sampled arc each vertex turns a little over a short chord: the
-      // yaw-rate limit caps the speed at w_max * radius.
-      const double chord = std::min((xy(w[k]) - xy(w[k - 1])).norm(), (xy(w[k + 1]) - xy(w[k])).norm());
-      if (turn > 1e-6) v_corner = std::min(v_corner, std::max(config_.corner_speed_mps, w_max * chord / turn));
-      const double d = std::max(0.0, along - config_.lookahead_m);
-      g.speed_limit_mps = std::min(g.speed_limit_mps, std::sqrt(v_corner * v_corner + 2.0 * acc * d));
-    }
-    if (carrot_set && along >= preview_m) break;
-    if (k + 1 < w.size()) along += (xy(w[k + 1]) - xy(w[k])).norm();
-  }
-  g.remaining_m = (b - proj).norm() + t.cumulative_m.back() - t.cumulative_m[s + 1];
-  if (!carrot_set) g.carrot = xy(w.back());
-  g.speed_limit_mps = std::min(g.speed_limit_mps, std::sqrt(2.0 * acc * std::max(0.0, g.remaining_m)));
-  return g;
-}
-
-StepOutcome Vehicle::step(double dt_s) {
-  double pending_speed = 0.0;
-  if (pending_) {
-    pending_speed = speed_for_turn(pending_->track);
-    if (track_.empty() || state_.speed_mps <= pending_speed + kSwitchSlack_mps) {
-      // From where the vehicle is now, not where it was when the path came:
-      // steering from here onto the old start cut across ground the planner
-      // never checked (GBP on the maze, seed 5: braking 0.4 m past the new
-      // path's start, then straight for its second waypoint, into a wall).
-      track_ = make_track(pending_->path, true);
-      pending_.reset();
-    }
-  }
-  if (track_.empty()) {
-    // Without a path the vehicle brakes to a stop, still rolling straight.
-    state_.yaw_rate_rps = 0.0;
-    state_.speed_mps = std::max(0.0, state_.speed_mps - config_.max_accel_mps2 * dt_s);
-    if (state_.speed_mps <= 0.0) return StepOutcome::kIdle;
-    return move(state_.speed_mps * dt_s);
-  }
-  Guidance g = guidance(track_);
-  if (g.remaining_m <= config_.goal_tolerance_m) {
-    track_ = Track{};
-    if (!pending_) return StepOutcome::kArrived;
-    return step(dt_s);  // the waiting path takes over at once
-  }
-  if (pending_) g.speed_limit_mps = std::min(g.speed_limit_mps, pending_speed);
-  const double err = heading_error(g.carrot);
-  const double w_max = config_.max_yaw_rate_dps * std::numbers::pi / 180.0;
-  state_.yaw_rate_rps = std::clamp(config_.yaw_gain_per_s * err, -w_max, w_max);
-
-  const double v_target = std::min(speed_for_heading_error(err), g.speed_limit_mps);
-  const double dv = std::clamp(v_target - state_.speed_mps, -config_.max_accel_mps2 * dt_s,
+  commanded_speed_mps_ = std::clamp(command.forward_mps, -config_.max_speed_mps, config_.max_speed_mps);
+  state_.yaw_rate_rps = std::clamp(command.yaw_rate_rps, -w_max, w_max);
+  const double dv = std::clamp(commanded_speed_mps_ - state_.speed_mps, -config_.max_accel_mps2 * dt_s,
                                config_.max_accel_mps2 * dt_s);
-  state_.speed_mps = std::max(0.0, state_.speed_mps + dv);
+  state_.speed_mps += dv;
   state_.pose.yaw_rad = wrap_angle(state_.pose.yaw_rad + state_.yaw_rate_rps * dt_s);
-
   const double ds = state_.speed_mps * dt_s;
-  if (ds <= 1e-9) return StepOutcome::kTurned;
+  if (std::abs(ds) <= 1e-9) return state_.yaw_rate_rps == 0.0 ? StepOutcome::kIdle : StepOutcome::kTurned;
   return move(ds);
 }
 

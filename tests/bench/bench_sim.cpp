@@ -12,7 +12,9 @@
 
 #include "oto/perception/line_of_sight.hpp"
 #include "oto/perception/occupancy_map.hpp"
-#include "oto/sim/route_driver.hpp"
+#include "oto/planners/route/route_planner.hpp"
+#include "oto/sim/route_file.hpp"
+#include "robot_stack.hpp"
 #include "oto/sim/scenario.hpp"
 
 namespace oto::sim {
@@ -79,7 +81,7 @@ void BM_ScriptedDrive(benchmark::State& state) {
   const Path route = load_route_csv(s.spec().route_path);
   double sim_s = 0, wall_s = 0;
   for (auto _ : state) {
-    RouteDriver driver(route);
+    oto::apps::RobotStack driver(std::make_unique<oto::planners::route::RoutePlanner>(route), s.config().follower);
     const RunResult r = run_simulation(s.sim_world(), s.config().vehicle, s.config().sim, driver, 1);
     sim_s += r.sim_time_s;
     wall_s += r.wall_time_s;

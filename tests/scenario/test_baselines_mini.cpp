@@ -8,13 +8,13 @@
 #include "mini_scenario.hpp"
 #include "oto/sim/scenario.hpp"
 #include "planner_config.hpp"
-#include "planner_driver.hpp"
+#include "robot_stack.hpp"
 
 namespace oto {
 namespace {
 
 sim::RunResult run(const sim::Scenario& scenario, std::unique_ptr<planners::Planner> planner) {
-  apps::PlannerDriver driver(std::move(planner));
+  apps::RobotStack driver(std::move(planner), scenario.config().follower);
   return sim::run_simulation(scenario.sim_world(), scenario.config().vehicle, scenario.config().sim, driver, 1);
 }
 

@@ -13,7 +13,7 @@
 
 #include "oto/perception/frontier.hpp"
 #include "oto/planners/oto/frontier_tracker.hpp"
-#include "oto/sim/route_driver.hpp"
+#include "oto/sim/route_file.hpp"
 #include "oto/sim/scenario.hpp"
 #include "planner_config.hpp"
 #include "route_replay.hpp"

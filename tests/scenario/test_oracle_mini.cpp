@@ -7,7 +7,8 @@
 #include <memory>
 
 #include "oto/sim/oracle.hpp"
-#include "oto/sim/route_driver.hpp"
+#include "oto/planners/route/route_planner.hpp"
+#include "robot_stack.hpp"
 #include "mini_scenario.hpp"
 #include "oto/sim/scenario.hpp"
 
@@ -21,7 +22,8 @@ struct OracleRun {
 
 OracleRun plan_and_drive(const sim::Scenario& scenario) {
   OracleRun r{sim::KnownMapOracle(sim::KnownMapOracle::Config{}).plan(scenario), {}};
-  sim::RouteDriver driver(r.plan.route);
+  apps::RobotStack driver(std::make_unique<planners::route::RoutePlanner>(r.plan.route),
+                          scenario.config().follower);
   r.run = sim::run_simulation(scenario.sim_world(), scenario.config().vehicle,
                               scenario.config().sim, driver, 1);
   return r;

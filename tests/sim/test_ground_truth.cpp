@@ -5,7 +5,9 @@
 
 #include "oto/sim/coverage.hpp"
 #include "oto/sim/regions.hpp"
-#include "oto/sim/route_driver.hpp"
+#include "oto/planners/route/route_planner.hpp"
+#include "oto/sim/route_file.hpp"
+#include "robot_stack.hpp"
 #include "oto/sim/scenario.hpp"
 
 namespace oto::sim {
@@ -17,17 +19,20 @@ const fs::path kWorlds = fs::path(OTO_SOURCE_DIR) / "worlds";
 
 // Follows a route and keeps its own coverage from the scans it is handed, as
 // an independent check of the simulator's number.
-class RecordingDriver : public Driver {
+class RecordingDriver : public Robot {
  public:
-  RecordingDriver(Path route, const GroundTruth& gt) : route_(std::move(route)), coverage(gt) {}
-  void on_scan(const Scan& scan, const VehicleState& v) override {
+  RecordingDriver(Path route, const GroundTruth& gt)
+      : route_(std::make_unique<planners::route::RoutePlanner>(std::move(route)), nav::PathFollower::Config{}),
+        coverage(gt) {}
+  void on_scan(const Scan& scan, const Odometry& odom) override {
     coverage.add_points(scan.points_W);
-    route_.on_scan(scan, v);
+    route_.on_scan(scan, odom);
   }
-  DriverCommand plan(const DriverInput& in) override { return route_.plan(in); }
+  RobotStatus plan(double t_s, const Odometry& odom) override { return route_.plan(t_s, odom); }
+  VelocityCommand control(const Odometry& odom, double dt_s) override { return route_.control(odom, dt_s); }
 
  private:
-  RouteDriver route_;
+  apps::RobotStack route_;
 
  public:
   CoverageTracker coverage;

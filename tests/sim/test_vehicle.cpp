@@ -6,10 +6,13 @@
 #include <numbers>
 #include <optional>
 
+#include "driven_vehicle.hpp"
 #include "oto/sim/vehicle.hpp"
 #include "test_meshes.hpp"
 
 namespace oto::sim {
+using testing::DrivenConfig;
+using testing::DrivenVehicle;
 namespace {
 
 constexpr double kDt = 0.02;
@@ -26,18 +29,18 @@ TEST(Vehicle, RespectsSpeedAccelerationAndYawRateLimits) {
   const TriangleMesh m = open_floor();
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  const VehicleConfig cfg;
-  Vehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  const DrivenConfig cfg;
+  DrivenVehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
   v.set_path(path_of({{20, 0, 0}, {20, 15, 0}, {-10, 15, 0}, {-10, -20, 0}}));
   double prev_speed = 0, prev_yaw = 0, max_speed = 0;
   int steps = 0;
   while (v.has_path() && steps < 20000) {
     v.step(kDt);
     const VehicleState& s = v.state();
-    EXPECT_LE(s.speed_mps, cfg.max_speed_mps + 1e-9);
-    EXPECT_LE(std::abs(s.speed_mps - prev_speed), cfg.max_accel_mps2 * kDt + 1e-9);
+    EXPECT_LE(s.speed_mps, cfg.vehicle.max_speed_mps + 1e-9);
+    EXPECT_LE(std::abs(s.speed_mps - prev_speed), cfg.vehicle.max_accel_mps2 * kDt + 1e-9);
     const double dyaw = std::remainder(s.pose.yaw_rad - prev_yaw, 2 * std::numbers::pi);
-    EXPECT_LE(std::abs(dyaw), cfg.max_yaw_rate_dps * std::numbers::pi / 180 * kDt + 1e-9);
+    EXPECT_LE(std::abs(dyaw), cfg.vehicle.max_yaw_rate_dps * std::numbers::pi / 180 * kDt + 1e-9);
     max_speed = std::max(max_speed, s.speed_mps);
     prev_speed = s.speed_mps;
     prev_yaw = s.pose.yaw_rad;
@@ -46,7 +49,7 @@ TEST(Vehicle, RespectsSpeedAccelerationAndYawRateLimits) {
   EXPECT_FALSE(v.has_path());  // arrived
   EXPECT_NEAR(v.state().pose.position_W.x(), -10, 0.3);
   EXPECT_NEAR(v.state().pose.position_W.y(), -20, 0.3);
-  EXPECT_NEAR(max_speed, cfg.max_speed_mps, 1e-9);  // long legs reach full speed
+  EXPECT_NEAR(max_speed, cfg.vehicle.max_speed_mps, 1e-9);  // long legs reach full speed
   EXPECT_EQ(v.refused_steps(), 0);
 }
 
@@ -54,7 +57,7 @@ TEST(Vehicle, TurnsInPlaceWhenHeadingErrorIsLarge) {
   const TriangleMesh m = open_floor();
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  DrivenVehicle v(DrivenConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
   v.set_path(path_of({{-10, 0, 0}}));  // straight behind
   for (int i = 0; i < 40; ++i) v.step(kDt);  // 0.8 s at <= 90 deg/s: < 72 deg turned
   EXPECT_NEAR(v.state().pose.position_W.x(), 0.0, 1e-12);
@@ -67,7 +70,7 @@ TEST(Vehicle, DrivesUpARampByOneDeckHeight) {
   const TriangleMesh m = testing::ramp_world(rise, run);
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{5, 3, 0}, 0.0});
+  DrivenVehicle v(DrivenConfig{}, terrain, Pose2_5{{5, 3, 0}, 0.0});
   v.set_path(path_of({{10 + run + 5, 3, rise}}));
   double max_z = 0;
   for (int i = 0; i < 5000 && v.has_path(); ++i) {
@@ -89,7 +92,7 @@ TEST(Vehicle, RefusesAndCountsACollision) {
   testing::add_box(m, {5, -5, 0}, {5.2f, 5, 2});  // wall across the path
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  DrivenVehicle v(DrivenConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
   v.set_path(path_of({{10, 0, 0}}));
   double max_x = 0;
   for (int i = 0; i < 500; ++i) {
@@ -112,7 +115,7 @@ TEST(Vehicle, OneContactIsOneCollisionEvent) {
   testing::add_box(m, {5, -5, 0}, {5.2f, 5, 2});
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  DrivenVehicle v(DrivenConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
   auto drive = [&](const Eigen::Vector3d& goal, int steps) {
     v.set_path(path_of({goal}));
     for (int i = 0; i < steps && v.has_path(); ++i) v.step(kDt);
@@ -135,7 +138,7 @@ TEST(Vehicle, RefusesToDriveOffALedge) {
   testing::add_quad(m, {-10, -10, 0}, {30, -10, 0}, {30, 10, 0}, {-10, 10, 0});
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{0, 0, 2}, 0.0});
+  DrivenVehicle v(DrivenConfig{}, terrain, Pose2_5{{0, 0, 2}, 0.0});
   v.set_path(path_of({{10, 0, 0}}));
   for (int i = 0; i < 500; ++i) v.step(kDt);
   EXPECT_NEAR(v.state().pose.position_W.z(), 2.0, 1e-6);
@@ -147,13 +150,15 @@ TEST(Vehicle, RefusesToDriveOffALedge) {
 }  // namespace oto::sim
 
 namespace oto::sim {
+using testing::DrivenConfig;
+using testing::DrivenVehicle;
 namespace {
 
 TEST(Vehicle, FollowsAPathThatReversesOntoItself) {
   const TriangleMesh m = open_floor();
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  DrivenVehicle v(DrivenConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
   // Out to a dead end and back along the same line, then on to another point.
   v.set_path(path_of({{10, 0, 0}, {0, 0, 0}, {0, 5, 0}}));
   double max_x = 0;
@@ -167,10 +172,10 @@ TEST(Vehicle, FollowsAPathThatReversesOntoItself) {
 }
 
 // Along +x from the origin until x = 10, at full speed there.
-void run_up_to_x10(Vehicle& v, const VehicleConfig& cfg) {
+void run_up_to_x10(DrivenVehicle& v, const DrivenConfig& cfg) {
   v.set_path(path_of({{40, 0, 0}}));
   while (v.state().pose.position_W.x() < 10.0) v.step(kDt);
-  ASSERT_NEAR(v.state().speed_mps, cfg.max_speed_mps, 1e-9);
+  ASSERT_NEAR(v.state().speed_mps, cfg.vehicle.max_speed_mps, 1e-9);
 }
 
 TEST(Vehicle, SharpNewPathWaitsWhileBrakingOnTheOldOne) {
@@ -180,8 +185,8 @@ TEST(Vehicle, SharpNewPathWaitsWhileBrakingOnTheOldOne) {
   const TriangleMesh m = open_floor();
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  const VehicleConfig cfg;
-  Vehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  const DrivenConfig cfg;
+  DrivenVehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
   ASSERT_NO_FATAL_FAILURE(run_up_to_x10(v, cfg));
   const double x_switch = v.state().pose.position_W.x();
   v.set_path(path_of({{x_switch, 10, 0}}));
@@ -193,7 +198,7 @@ TEST(Vehicle, SharpNewPathWaitsWhileBrakingOnTheOldOne) {
     max_dx = std::max(max_dx, v.state().pose.position_W.x() - x_switch);
     min_y = std::min(min_y, v.state().pose.position_W.y());
     // Until it has slowed down, it stays on the old path.
-    braking = braking && v.state().speed_mps > cfg.corner_speed_mps + 0.15;
+    braking = braking && v.state().speed_mps > cfg.follower.corner_speed_mps + 0.15;
     if (braking) y_while_fast = std::max(y_while_fast, std::abs(v.state().pose.position_W.y()));
   }
   EXPECT_LT(y_while_fast, 0.01);
@@ -216,8 +221,8 @@ TEST(Vehicle, APathTakenAfterBrakingIsJoinedFromWhereTheVehicleIs) {
   testing::add_box(m, {10.45f, -3, 0}, {11.5f, -0.5f, 1});  // beside the new path's first leg, past its start
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  const VehicleConfig cfg;
-  Vehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  const DrivenConfig cfg;
+  DrivenVehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
   ASSERT_NO_FATAL_FAILURE(run_up_to_x10(v, cfg));
   const Eigen::Vector3d start = v.state().pose.position_W;
   v.set_path(path_of({start, {start.x(), -10, 0}}));
@@ -242,14 +247,14 @@ TEST(Vehicle, APathTakenAfterBrakingALittleIsJoinedWhereItIsClosest) {
   // for the far end of the long first leg, along a line up to 0.3 m off the
   // leg, into a wall corner the leg kept clear of. It must get onto the leg
   // first and then follow it.
-  const VehicleConfig cfg;
+  const DrivenConfig cfg;
   TriangleMesh m = open_floor();
   // The new path's first leg runs along x = x0 (the vehicle's x when the
   // path comes, about 0.24 m); a wall 0.4 m beside it from 0.5 m on.
   testing::add_box(m, {0.64f, -4, 0}, {1.5f, -0.5f, 1});
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  Vehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  DrivenVehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
   v.set_path(path_of({{40, 0, 0}}));
   while (v.state().speed_mps < 1.1) v.step(kDt);
   const Eigen::Vector3d start = v.state().pose.position_W;
@@ -264,7 +269,7 @@ TEST(Vehicle, APathTakenAfterBrakingALittleIsJoinedWhereItIsClosest) {
   }
   // It braked on past the start, but by less than half a lookahead (the case at hand).
   EXPECT_GT(max_x - start.x(), 0.15);
-  EXPECT_LT(max_x - start.x(), 0.5 * cfg.lookahead_m);
+  EXPECT_LT(max_x - start.x(), 0.5 * cfg.follower.lookahead_m);
   EXPECT_LT(max_dx_beside_the_wall, 0.1);
   EXPECT_EQ(v.refused_steps(), 0);
   EXPECT_NEAR(v.state().pose.position_W.y(), -10.0, 0.3);
@@ -278,18 +283,18 @@ TEST(Vehicle, APathTakenAfterBrakingFarIsNotJoinedBehindTheVehicle) {
   // vehicle braked 0.4 m on; the vehicle, then more than half a lookahead
   // past the path's start, steered back towards that start, swung left and
   // touched the car. It must join the path where it is closest instead.
-  const VehicleConfig cfg;
+  const DrivenConfig cfg;
   TriangleMesh m = open_floor();
   // Where the vehicle is when the path comes (the same run without the car).
   const Raycaster open_caster(m);
   const Terrain open_terrain(open_caster, BodyConfig{});
-  Vehicle probe(cfg, open_terrain, Pose2_5{{0, 0, 0}, 0.0});
+  DrivenVehicle probe(cfg, open_terrain, Pose2_5{{0, 0, 0}, 0.0});
   ASSERT_NO_FATAL_FAILURE(run_up_to_x10(probe, cfg));
   const Eigen::Vector3d p0 = probe.state().pose.position_W;
   testing::add_box(m, {static_cast<float>(p0.x() + 0.46), 0.33f, 0}, {static_cast<float>(p0.x() + 4.0), 2.0f, 1});
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  Vehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  DrivenVehicle v(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
   ASSERT_NO_FATAL_FAILURE(run_up_to_x10(v, cfg));
   auto at = [&](double dx, double dy) { return Eigen::Vector3d(p0.x() + dx, dy, 0); };
   const Path path = path_of({at(-0.04, 0.12), at(0.19, -0.10), at(0.27, -0.16), at(0.37, -0.18), at(2.06, -0.18),
@@ -306,7 +311,7 @@ TEST(Vehicle, APathTakenAfterBrakingFarIsNotJoinedBehindTheVehicle) {
   }
   ASSERT_TRUE(taken_at.has_value());
   // It braked on past the start by more than half a lookahead (the case at hand).
-  EXPECT_GT((*taken_at - path.waypoints_W.front()).head<2>().norm(), 0.5 * cfg.lookahead_m);
+  EXPECT_GT((*taken_at - path.waypoints_W.front()).head<2>().norm(), 0.5 * cfg.follower.lookahead_m);
   EXPECT_LT(max_y, 0.01);                   // it never turned towards the car
   EXPECT_EQ(v.refused_steps(), 0);
   EXPECT_EQ(v.collision_events(), 0);
@@ -319,7 +324,7 @@ TEST(Vehicle, APathStartingAFewCentimetresBehindIsJoinedWithoutTurning) {
   const TriangleMesh m = open_floor();
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  Vehicle v(VehicleConfig{}, terrain, Pose2_5{{0.04, 0, 0}, -std::numbers::pi / 2});
+  DrivenVehicle v(DrivenConfig{}, terrain, Pose2_5{{0.04, 0, 0}, -std::numbers::pi / 2});
   v.set_path(path_of({{0, 0.05, 0}, {0, -10, 0}}));
   double max_yaw_change = 0.0;
   for (int i = 0; i < 5000 && v.has_path(); ++i) {
@@ -341,9 +346,9 @@ TEST(Vehicle, ReversalOnACollinearPathWaitsForItsVertex) {
   const TriangleMesh m = open_floor();
   const Raycaster caster(m);
   const Terrain terrain(caster, BodyConfig{});
-  const VehicleConfig cfg;
+  const DrivenConfig cfg;
   // It comes in at full speed, heading 3 degrees left of the new path.
-  Vehicle v(cfg, terrain, Pose2_5{{0.55, -10, 0}, std::numbers::pi / 2 + 0.052});
+  DrivenVehicle v(cfg, terrain, Pose2_5{{0.55, -10, 0}, std::numbers::pi / 2 + 0.052});
   v.set_path(path_of({{0.03, 0, 0}, {-0.5, 10, 0}}));
   while (v.state().pose.position_W.y() < 0.0) v.step(kDt);
   ASSERT_GT(v.state().speed_mps, 1.9);
@@ -368,4 +373,52 @@ TEST(Vehicle, ReversalOnACollinearPathWaitsForItsVertex) {
 }
 
 }  // namespace
+// The body alone: it takes velocity commands within its limits, signed.
+TEST(VehicleBody, ReversesOnANegativeSpeedCommandWithinTheAccelerationLimit) {
+  const TriangleMesh m = open_floor();
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  const VehicleConfig cfg;
+  Vehicle body(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  double prev = 0.0;
+  for (int i = 0; i < 100; ++i) {  // 2 s of "back up at 5 m/s"
+    body.step(VelocityCommand{-5.0, 0.0}, kDt);
+    EXPECT_LE(std::abs(body.state().speed_mps - prev), cfg.max_accel_mps2 * kDt + 1e-12);
+    prev = body.state().speed_mps;
+  }
+  EXPECT_NEAR(body.state().speed_mps, -cfg.max_speed_mps, 1e-9);  // capped at the limit
+  EXPECT_LT(body.state().pose.position_W.x(), -2.0);
+  EXPECT_NEAR(body.state().pose.yaw_rad, 0.0, 1e-12);  // backing up, not turning round
+  EXPECT_NEAR(body.odometry().commanded_speed_mps, -cfg.max_speed_mps, 1e-12);
+}
+
+TEST(VehicleBody, ClampsTheYawRateAndHoldsOnAHoldCommand) {
+  const TriangleMesh m = open_floor();
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  const VehicleConfig cfg;
+  Vehicle body(cfg, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  body.step(VelocityCommand{0.0, 100.0}, kDt);
+  EXPECT_NEAR(body.state().pose.yaw_rad, cfg.max_yaw_rate_dps * std::numbers::pi / 180 * kDt, 1e-12);
+  const VehicleState before = body.state();
+  EXPECT_EQ(body.step(VelocityCommand{2.0, 1.0, true}, kDt), StepOutcome::kIdle);
+  EXPECT_EQ(body.state().pose.yaw_rad, before.pose.yaw_rad);
+  EXPECT_EQ(body.state().speed_mps, before.speed_mps);
+}
+
+TEST(VehicleBody, ReportsContactInItsOdometryButNoReason) {
+  TriangleMesh m = open_floor();
+  testing::add_box(m, {2, -5, 0}, {3, 5, 2});
+  const Raycaster caster(m);
+  const Terrain terrain(caster, BodyConfig{});
+  Vehicle body(VehicleConfig{}, terrain, Pose2_5{{0, 0, 0}, 0.0});
+  bool contact = false;
+  for (int i = 0; i < 200; ++i) {
+    body.step(VelocityCommand{1.0, 0.0}, kDt);
+    contact = contact || body.odometry().contact;
+  }
+  EXPECT_TRUE(contact);
+  EXPECT_LT(body.state().pose.position_W.x(), 2.0 - 0.3 + 1e-9);  // the footprint stops at the wall
+}
+
 }  // namespace oto::sim

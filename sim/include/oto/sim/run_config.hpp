@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "oto/nav/path_follower.hpp"
 #include "oto/sim/ground_truth.hpp"
 #include "oto/sim/lidar.hpp"
 #include "oto/sim/simulation.hpp"
@@ -15,6 +16,9 @@ namespace oto::sim {
 struct RunConfig {
   LidarConfig lidar;
   VehicleConfig vehicle;
+  // The robot's path follower: its keys sit in the vehicle section, and it
+  // plans within the vehicle's limits (copied from there).
+  nav::PathFollower::Config follower;
   SimConfig sim;
   GroundTruthConfig ground_truth;
 };

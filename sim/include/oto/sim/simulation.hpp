@@ -1,15 +1,15 @@
 #pragma once
 // The simulation loop on a fixed sim clock: vehicle integration, LiDAR scans
-// at their rate, the driver at its planning period, ground-truth metrics, and
-// the stop conditions (driver done, time cap, stuck).
+// at their rate, the robot's planning at its period and its control every step, ground-truth metrics, and
+// the stop conditions (robot done, time cap, stuck).
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "oto/sim/coverage.hpp"
-#include "oto/sim/driver.hpp"
 #include "oto/sim/lidar.hpp"
+#include "oto/sim/robot.hpp"
 #include "oto/sim/trajectory.hpp"
 #include "oto/sim/vehicle.hpp"
 
@@ -34,7 +34,7 @@ struct MetricsRow {
   double distance_m = 0.0;
   double explored_volume_m3 = 0.0;
   double coverage = 0.0;
-  double planner_ms = 0.0;  // wall time of the driver's last planning call
+  double planner_ms = 0.0;  // wall time of the robot's last planning call
 };
 
 struct RunResult {
@@ -67,6 +67,6 @@ struct SimWorld {
 
 // Runs one episode. seed drives the sensor noise (the only randomness here).
 RunResult run_simulation(const SimWorld& world, const VehicleConfig& vehicle_config,
-                         const SimConfig& config, Driver& driver, uint64_t seed);
+                         const SimConfig& config, Robot& robot, uint64_t seed);
 
 }  // namespace oto::sim

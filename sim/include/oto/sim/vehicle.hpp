@@ -1,10 +1,10 @@
 #pragma once
-// Kinematic ground vehicle (unicycle) that follows a path of waypoints,
-// stands on the true walkable surface and refuses steps that would collide.
+// The simulated vehicle body: a kinematic unicycle that takes a velocity
+// command each control step, keeps its speed, acceleration and yaw-rate
+// limits, stands on the true walkable surface and refuses steps that would
+// collide. It follows no path: that is the robot's navigation (oto::nav).
 
-#include <optional>
-#include <vector>
-
+#include "oto/core/motion.hpp"
 #include "oto/core/pose.hpp"
 #include "oto/sim/terrain.hpp"
 
@@ -15,25 +15,17 @@ struct VehicleConfig {
   double max_speed_mps = 2.0;
   double max_accel_mps2 = 2.5;
   double max_yaw_rate_dps = 90.0;
-  double yaw_gain_per_s = 4.0;               // yaw rate = gain * heading error (clamped)
-  // Above this heading error the vehicle stops and turns in place; below
-  // full_speed_heading_error_rad it drives at full speed, linear in between.
-  double turn_in_place_heading_error_rad = 0.6;
-  double full_speed_heading_error_rad = 0.2;
-  double lookahead_m = 0.6;                  // carrot distance along the path
-  double goal_tolerance_m = 0.25;            // path end reached within this
-  double corner_speed_mps = 0.4;             // speed for sharp corners (slows before them)
   BodyConfig body;
   void validate() const;
 };
 
 struct VehicleState {
   Pose2_5 pose;            // base on the ground
-  double speed_mps = 0.0;  // forward speed
+  double speed_mps = 0.0;  // forward speed (signed: negative reverses)
   double yaw_rate_rps = 0.0;
 };
 
-enum class StepOutcome { kIdle, kMoved, kTurned, kRefused, kArrived };
+enum class StepOutcome { kIdle, kMoved, kTurned, kRefused };
 
 class Vehicle {
  public:
@@ -43,13 +35,12 @@ class Vehicle {
 
   const VehicleConfig& config() const { return config_; }
   const VehicleState& state() const { return state_; }
+  // What the robot is told of its motion (no reason for a refused step).
+  Odometry odometry() const;
 
-  // Replaces the current path (empty = stop). A path whose first turn is too
-  // sharp for the current speed waits while the vehicle brakes along the
-  // current one.
-  void set_path(const Path& path);
-  bool has_path() const { return !track_.empty() || pending_.has_value(); }
-  StepOutcome step(double dt_s);
+  // One control step: the speed moves towards the command within the
+  // acceleration limit, the yaw rate is the command's within its limit.
+  StepOutcome step(const VelocityCommand& command, double dt_s);
 
   // Refused steps (would collide / no ground / step too large / too steep),
   // and collision events: contacts with the mesh (a refused step because the
@@ -60,39 +51,12 @@ class Vehicle {
   Placement last_refusal() const { return last_refusal_; }
 
  private:
-  struct Guidance {
-    Eigen::Vector2d carrot;
-    double remaining_m = 0.0;
-    double speed_limit_mps = 0.0;
-  };
-  struct Track {
-    Path path;                         // starts where the vehicle was when it was set
-    std::vector<double> cumulative_m;  // planar arc length at each waypoint
-    size_t segment = 0;                // index of the path segment the vehicle is on
-    bool empty() const { return path.waypoints_W.empty(); }
-  };
-  // The path as driven from where the vehicle is; moved_since_planned: the
-  // vehicle is no longer where the planner was (a path that waited).
-  Track make_track(const Path& path, bool moved_since_planned) const;
-  Guidance guidance(Track& t) const;
-  void advance_projection(Track& t) const;
-  double heading_error(const Eigen::Vector2d& carrot) const;
-  double speed_for_heading_error(double err) const;  // the follower's speed law
-  double speed_for_turn(Track& t) const;             // how fast the vehicle may take a new path
-  StepOutcome move(double ds);  // forward along the heading, refused if it cannot stand there
+  StepOutcome move(double ds);  // along the heading, refused if it cannot stand there
 
   VehicleConfig config_;
   const Terrain& terrain_;
   VehicleState state_;
-  Track track_;
-  // The next path, taken once slow enough: its track as of when it came
-  // (judges the turn) and the path as planned (tracked from where the
-  // vehicle is when it is taken).
-  struct Pending {
-    Track track;
-    Path path;
-  };
-  std::optional<Pending> pending_;
+  double commanded_speed_mps_ = 0.0;
   int refused_steps_ = 0;
   int collision_events_ = 0;
   static constexpr double kContactSeparation_m = 1.0;  // about a vehicle length

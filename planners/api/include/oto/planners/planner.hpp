@@ -40,14 +40,30 @@ struct PlanResult {
   std::string mode;          // "local", "global", "done", "stuck"
 };
 
+// What the robot's navigation tells the planner before each cycle.
+struct NavFeedback {
+  bool goal_active = false;       // a path is still being driven
+  bool goal_reached = false;      // the last path's end was reached since the last cycle
+  bool motion_refused = false;    // the body refused a step since the last cycle (contact)
+};
+
 class Planner {
  public:
   virtual ~Planner() = default;
   // Every scan, as soon as it is taken (the map is built here).
   virtual void add_scan(const Scan& scan) = 0;
+  // Before each cycle: what navigation did with the last goal.
+  virtual void on_navigation(const NavFeedback& feedback) { nav_ = feedback; }
   // One planning cycle from the robot's pose at sim time t_s.
   virtual PlanResult plan(const Pose2_5& robot, double t_s) = 0;
-  virtual const perception::OccupancyMap& map() const = 0;
+  // The planner's occupancy map, if it keeps one (saved with --save-map).
+  virtual const perception::OccupancyMap* occupancy_map() const { return nullptr; }
+
+ protected:
+  const NavFeedback& navigation() const { return nav_; }
+
+ private:
+  NavFeedback nav_;
 };
 
 }  // namespace oto::planners

@@ -87,7 +87,8 @@ class ExplorationPlanner : public Planner {
   void add_scan(const Scan& scan) override;
   PlanResult plan(const Pose2_5& robot, double t_s) override;
 
-  const perception::OccupancyMap& map() const override { return map_; }
+  const perception::OccupancyMap& map() const { return map_; }
+  const perception::OccupancyMap* occupancy_map() const override { return &map_; }
   const perception::TraversabilityMap& traversability() const { return trav_; }
   const Subspaces& subspaces() const { return subspaces_; }
   const std::vector<size_t>& frontier_cells() const { return frontiers_; }

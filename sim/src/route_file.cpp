@@ -1,4 +1,4 @@
-#include "oto/sim/route_driver.hpp"
+#include "oto/sim/route_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -30,17 +30,6 @@ Path load_route_csv(const std::filesystem::path& csv) {
   }
   if (path.waypoints_W.empty()) throw InputError(file, "", "route has no waypoints");
   return path;
-}
-
-DriverCommand RouteDriver::plan(const DriverInput& input) {
-  DriverCommand cmd;
-  if (!sent_) {
-    sent_ = true;
-    cmd.path = route_;
-    return cmd;
-  }
-  if (!input.vehicle_has_path) cmd.status = DriverStatus::kDone;
-  return cmd;
 }
 
 }  // namespace oto::sim
