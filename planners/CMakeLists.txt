@@ -9,6 +9,7 @@ target_link_libraries(oto_planner_api INTERFACE oto_core oto_perception)
 
 # TARE's hierarchical planner: viewpoints, set cover, subspaces, the pipeline.
 add_library(oto_tare
+  tare/src/cycle_report.cpp
   tare/src/exploration_planner.cpp
   tare/src/frontier_inspection.cpp
   tare/src/subspaces.cpp

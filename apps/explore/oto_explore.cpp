@@ -113,22 +113,30 @@ void render(const sim::Scenario& scenario, const sim::RunResult& result, const s
   if (scene.multi_level) sim::render_oblique(scene, config, out.staging() / "trajectory_oblique.png");
 }
 
+// One row per planning cycle: the time, the mode and the method's own
+// statistics (the union of their names, in the order they first appear; a
+// cycle that did not report one leaves its cell empty).
 std::string cycles_csv(const std::vector<apps::CycleRecord>& cycles) {
-  std::string text = "t_s,mode,frontiers_ms,viewpoints_ms,selection_ms,global_ms,paths_ms,total_ms,"
-                     "frontier_cells,candidates,selected,exploring_subspaces,target_blocks,target_weight,tour_gain,"
-                     "searches,search_expansions,frontier_update_ms,full_frontier_ms,enclosed_ms,refinement_ms,"
-                     "enclosed,active_regions,refined_clusters,unreachable_subspaces\n";
-  char line[384];
+  std::vector<std::string> names;
+  for (const auto& c : cycles)
+    for (const auto& s : c.stats)
+      if (std::find(names.begin(), names.end(), s.name) == names.end()) names.push_back(s.name);
+  std::string text = "t_s,mode";
+  for (const auto& n : names) text += "," + n;
+  text += "\n";
+  char cell[64];
   for (const auto& c : cycles) {
-    std::snprintf(line, sizeof(line),
-                  "%.1f,%s,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%zu,%zu,%zu,%zu,%zu,%.0f,%.0f,%zu,%zu,%.3f,%.3f,%.3f,%.3f,%d,%zu,%zu,%zu\n",
-                  c.t_s, c.mode.c_str(), c.times.frontiers_ms, c.times.viewpoints_ms, c.times.selection_ms,
-                  c.times.global_ms, c.times.paths_ms, c.times.total_ms, c.frontier_cells, c.candidates,
-                  c.selected, c.exploring, c.targets, c.target_weight, c.tour_gain, c.searches,
-                  c.search_expansions, c.times.frontier_update_ms, c.times.full_frontier_ms, c.times.enclosed_ms,
-                  c.times.refinement_ms, c.enclosed ? 1 : 0, c.active_regions, c.refined_clusters,
-                  c.unreachable_subspaces);
-    text += line;
+    std::snprintf(cell, sizeof(cell), "%.1f", c.t_s);
+    text += cell;
+    text += "," + c.mode;
+    for (const auto& n : names) {
+      text += ",";
+      const auto it = std::find_if(c.stats.begin(), c.stats.end(), [&](const auto& s) { return s.name == n; });
+      if (it == c.stats.end()) continue;
+      std::snprintf(cell, sizeof(cell), "%.*f", it->decimals, it->value);
+      text += cell;
+    }
+    text += "\n";
   }
   return text;
 }
@@ -250,20 +258,21 @@ int run(const Args& args) {
   if (planner_driver) {
     const auto& cycles = planner_driver->cycles();
     std::vector<double> total;
-    for (const auto& c : cycles) total.push_back(c.times.total_ms);
+    for (const auto& c : cycles) total.push_back(c.stat("total_ms"));
     summary.add("planner_cycles", static_cast<uint64_t>(total.size())).add("planner_ms", median_p95(total));
     // Exploring subspaces the planner found no path to when it stopped.
-    summary.add("unreachable_subspaces", static_cast<uint64_t>(cycles.empty() ? 0 : cycles.back().unreachable_subspaces));
+    summary.add("unreachable_subspaces",
+                static_cast<uint64_t>(cycles.empty() ? 0 : cycles.back().stat("unreachable_subspaces")));
   }
   if (planner_driver && planner_config) {  // the hierarchical planner's own stages and parts
     std::vector<double> frontier, update, full;
     uint64_t mismatches = 0, enclosed = 0;
     for (const auto& c : planner_driver->cycles()) {
-      frontier.push_back(c.times.frontiers_ms);
-      update.push_back(c.times.frontier_update_ms);
-      if (c.times.full_frontier_ms >= 0) full.push_back(c.times.full_frontier_ms);
-      mismatches += c.frontier_mismatches;
-      enclosed += c.enclosed ? 1 : 0;
+      frontier.push_back(c.stat("frontiers_ms"));
+      update.push_back(c.stat("frontier_update_ms"));
+      if (c.stat("full_frontier_ms", -1.0) >= 0) full.push_back(c.stat("full_frontier_ms"));
+      mismatches += static_cast<uint64_t>(c.stat("frontier_mismatches"));
+      enclosed += c.stat("enclosed") != 0.0 ? 1 : 0;
     }
     summary.add("frontier_ms", median_p95(frontier)).add("frontier_update_ms", median_p95(update));
     if (args.measure_full_frontier) {

@@ -7,6 +7,7 @@
 // per-cycle statistics are recorded.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,15 +19,13 @@ namespace oto::apps {
 
 struct CycleRecord {
   double t_s = 0;
-  planners::StageTimes times;
-  size_t frontier_cells = 0, candidates = 0, selected = 0, exploring = 0, targets = 0;
-  double target_weight = 0, tour_gain = 0;
-  size_t searches = 0, search_expansions = 0;
   std::string mode;
-  size_t frontier_mismatches = 0;
-  bool enclosed = false;
-  size_t active_regions = 0, refined_clusters = 0;
-  size_t unreachable_subspaces = 0;
+  std::vector<planners::Stat> stats;
+  double stat(const std::string& name, double missing = 0.0) const {
+    for (const auto& s : stats)
+      if (s.name == name) return s.value;
+    return missing;
+  }
 };
 
 class RobotStack : public sim::Robot {
@@ -40,27 +39,44 @@ class RobotStack : public sim::Robot {
   }
 
   sim::RobotStatus plan(double t_s, const Odometry& odom) override {
+    release_due_goal(t_s, odom);
+    // A method that plans once its goal is done waits while it is driven
+    // (or while the goal of its last cycle is still being computed).
+    if (planner_->replanning() == planners::Replanning::kWhenGoalDone && (follower_.has_path() || waiting_))
+      return sim::RobotStatus::kRunning;
     planners::NavFeedback feedback;
     feedback.goal_active = follower_.has_path();
     feedback.goal_reached = goal_reached_;
     feedback.motion_refused = motion_refused_;
     goal_reached_ = motion_refused_ = false;
     planner_->on_navigation(feedback);
-    const planners::PlanResult r = planner_->plan(odom.pose, t_s);
-    cycles_.push_back({t_s, r.times, r.frontier_cells, r.viewpoint_candidates, r.selected_viewpoints,
-                       r.exploring_subspaces, r.target_blocks, r.target_weight, r.tour_gain, r.searches,
-                       r.search_expansions, r.mode, r.frontier_mismatches, r.enclosed, r.active_regions,
-                       r.refined_clusters, r.unreachable_subspaces});
+    planners::PlanResult r = planner_->plan(odom.pose, t_s);
+    cycles_.push_back({t_s, r.mode, std::move(r.stats)});
     if (r.status == planners::PlanStatus::kDone) return sim::RobotStatus::kDone;
     if (r.status == planners::PlanStatus::kStuck) return sim::RobotStatus::kStuck;
-    if (!r.path.empty()) follower_.set_path(r.path, odom);
+    Path goal = std::move(r.path);
+    if (goal.empty() && r.waypoint_W)  // straight to the point: navigation has no local planner yet
+      goal.waypoints_W = {odom.pose.position_W, *r.waypoint_W};
+    if (!goal.empty()) {
+      waiting_ = std::move(goal);
+      due_s_ = t_s + r.charged_time_s;
+      release_due_goal(t_s, odom);
+    }
     return sim::RobotStatus::kRunning;
   }
 
-  VelocityCommand control(const Odometry& odom, double dt_s) override {
+  VelocityCommand control(double t_s, const Odometry& odom, double dt_s) override {
+    release_due_goal(t_s, odom);
     const VelocityCommand command = follower_.step(odom, dt_s);
     goal_reached_ = goal_reached_ || follower_.arrived();
     return command;
+  }
+
+  // A goal whose charged planning time is still running, sim time t_s.
+  void release_due_goal(double t_s, const Odometry& odom) {
+    if (!waiting_ || t_s < due_s_) return;
+    follower_.set_path(*waiting_, odom);
+    waiting_.reset();
   }
 
   const std::vector<CycleRecord>& cycles() const { return cycles_; }
@@ -70,6 +86,8 @@ class RobotStack : public sim::Robot {
   std::unique_ptr<planners::Planner> planner_;
   nav::PathFollower follower_;
   bool goal_reached_ = false, motion_refused_ = false;
+  std::optional<Path> waiting_;  // the last cycle's goal, until its charged time is over
+  double due_s_ = 0.0;
   std::vector<CycleRecord> cycles_;
 };
 

@@ -98,7 +98,7 @@ RunResult run_simulation(const SimWorld& world, const VehicleConfig& vehicle_con
 
     const int contacts_before = vehicle.collision_events();
     const double dt_s = dt_us * 1e-6;
-    const VelocityCommand command = robot.control(vehicle.odometry(), dt_s);
+    const VelocityCommand command = robot.control(t, vehicle.odometry(), dt_s);
     if (vehicle.step(command, dt_s) == StepOutcome::kMoved && first_move_us < 0) first_move_us = now;
     if (vehicle.collision_events() != contacts_before)
       r.collision_events.push_back({t, vehicle.state().pose.position_W});

@@ -23,5 +23,4 @@ using namespace oto::planners::gbp;
 using planners::Planner;
 using planners::PlanResult;
 using planners::PlanStatus;
-using planners::StageTimes;
 }  // namespace oto::testing

@@ -39,7 +39,7 @@ TEST(ExplorationPlanner, EndsDoneWhenOnlyUnreachableExploringSpaceIsLeft) {
   for (int cycle = 0; cycle < 60; ++cycle) {
     planner.add_scan(testing::lidar_scan(w, robot.position_W + Eigen::Vector3d(0, 0, 0.75)));
     r = planner.plan(robot, cycle);
-    most_exploring = std::max(most_exploring, r.exploring_subspaces);
+    most_exploring = std::max(most_exploring, static_cast<size_t>(r.stat("exploring_subspaces").value_or(0)));
     modes += r.mode + " ";
     ASSERT_NE(r.status, PlanStatus::kStuck) << modes;
     for (const auto& p : r.path.waypoints_W) ASSERT_LT(p.x(), 6.0) << "a path out of the closed room; " << modes;
@@ -49,7 +49,7 @@ TEST(ExplorationPlanner, EndsDoneWhenOnlyUnreachableExploringSpaceIsLeft) {
   }
   EXPECT_GT(most_exploring, 0u) << "the case at hand: exploring space outside";
   EXPECT_EQ(r.status, PlanStatus::kDone) << modes;
-  EXPECT_GE(r.unreachable_subspaces, 1u) << modes;
+  EXPECT_GE(r.stat("unreachable_subspaces").value_or(0), 1.0) << modes;
 }
 
 }  // namespace

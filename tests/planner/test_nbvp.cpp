@@ -159,7 +159,7 @@ TEST(Nbvp, BestBranchHeadsForTheUnknown) {
   for (const NbvpNode& n : planner.tree())
     (n.base_W.x() > c.robot.position_W.x() ? ahead : behind) += n.gain_m3;
   EXPECT_GT(ahead, behind);
-  EXPECT_GT(r.tour_gain, c.config.zero_gain_m3);
+  EXPECT_GT(r.stat("tour_gain").value_or(0.0), c.config.zero_gain_m3);
 }
 
 TEST(Nbvp, RestOfTheBestBranchSeedsTheNextTree) {

@@ -54,9 +54,9 @@ TEST(OtoMini, ExploresToCompletionAndSelectiveFrontiersMatchTheFullDetector) {
   const sim::RunResult r = run_and_check(scenario, driver);
   size_t mismatches = 0, measured = 0, refined = 0;
   for (const auto& c : driver.cycles()) {
-    mismatches += c.frontier_mismatches;
-    measured += c.times.full_frontier_ms >= 0 ? 1 : 0;
-    refined += c.refined_clusters;
+    mismatches += static_cast<size_t>(c.stat("frontier_mismatches"));
+    measured += c.stat("full_frontier_ms", -1.0) >= 0 ? 1 : 0;
+    refined += static_cast<size_t>(c.stat("refined_clusters"));
   }
   EXPECT_EQ(mismatches, 0u);
   EXPECT_EQ(measured, driver.cycles().size());

@@ -29,7 +29,9 @@ class RecordingDriver : public Robot {
     route_.on_scan(scan, odom);
   }
   RobotStatus plan(double t_s, const Odometry& odom) override { return route_.plan(t_s, odom); }
-  VelocityCommand control(const Odometry& odom, double dt_s) override { return route_.control(odom, dt_s); }
+  VelocityCommand control(double t_s, const Odometry& odom, double dt_s) override {
+    return route_.control(t_s, odom, dt_s);
+  }
 
  private:
   apps::RobotStack route_;

@@ -265,7 +265,7 @@ void GbpPlanner::refresh_frontiers() {
 std::optional<Path> GbpPlanner::local_step(PlanResult& result) {
   evaluate_local_graph();
   add_frontiers();
-  result.viewpoint_candidates = static_cast<size_t>(local_.size());
+  result.set("candidates", static_cast<double>(local_.size()));
   if (best_path_.empty()) return std::nullopt;
   std::vector<Eigen::Vector3d> points;
   for (int v : best_path_) points.push_back(local_.vertex(v).base_W);
@@ -274,8 +274,8 @@ std::optional<Path> GbpPlanner::local_step(PlanResult& result) {
   int previous = -1;
   for (size_t k = 0; k < prefix.next; ++k)
     previous = add_global(local_.vertex(best_path_[k]).cell, previous);
-  result.selected_viewpoints = best_path_.size() - 1;
-  result.tour_gain = exploration_gain(best_path_.back());
+  result.set("selected", static_cast<double>(best_path_.size() - 1));
+  result.set("tour_gain", exploration_gain(best_path_.back()));
   return improved_path(prefix.points_W);
 }
 
@@ -308,7 +308,7 @@ std::optional<Path> GbpPlanner::global_step(int robot_vertex, PlanResult& result
     if (blocked) continue;
     std::vector<Eigen::Vector3d> points;
     for (int v : chain) points.push_back(global_.vertex(v).base_W);
-    result.tour_gain = best_value;
+    result.set("tour_gain", best_value);
     return improved_path(points);
   }
   return reconnect(robot_vertex, result);
@@ -350,7 +350,7 @@ std::optional<Path> GbpPlanner::reconnect(int robot_vertex, PlanResult& result) 
       if (c % kReconnectStride == 0 || c + 1 == route->cells.size())
         previous = add_global(route->cells[c], previous);
     }
-    result.tour_gain = -ranked[k].first;
+    result.set("tour_gain", -ranked[k].first);
     return drive_path(trav_, points);
   }
   return std::nullopt;
@@ -400,8 +400,8 @@ PlanResult GbpPlanner::plan(const Pose2_5& robot, double t_s) {
   trav_.refresh();
   gain_cache_.clear();
   auto finish = [&](PlanResult& r) -> PlanResult& {
-    r.frontier_cells = frontiers_.size();
-    r.times.total_ms = ms_since(t_start);
+    r.set("frontier_cells", static_cast<double>(frontiers_.size()));
+    r.set("total_ms", ms_since(t_start), 3);
     return r;
   };
   const auto root = trav_.floor_near(robot.position_W + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0);

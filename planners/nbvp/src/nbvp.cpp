@@ -171,19 +171,19 @@ PlanResult NbvpPlanner::plan(const Pose2_5& robot, double /*t_s*/) {
   if (!root) {
     tree_.clear();
     result.mode = "no_floor";  // the footprint marks the floor with the next scan
-    result.times.total_ms = ms_since(t_start);
+    result.set("total_ms", ms_since(t_start), 3);
     return result;
   }
   grow_tree(*root);
-  result.viewpoint_candidates = tree_.size();
+  result.set("candidates", static_cast<double>(tree_.size()));
   const int best = best_node();
   boxed_in_cycles_ = tree_.size() == 1 ? boxed_in_cycles_ + 1 : 0;
   idle_cycles_ = gain_found() ? 0 : idle_cycles_ + 1;
   if (gain_found()) {
     result.path = start_at_robot(trav_, robot.position_W, execute(best));
-    result.selected_viewpoints = best_branch_.size() - 1;
-    result.tour_gain = tree_[best].value;
-    result.target_weight = tree_[best].gain_m3;
+    result.set("selected", static_cast<double>(best_branch_.size() - 1));
+    result.set("tour_gain", tree_[best].value);
+    result.set("target_weight", tree_[best].gain_m3);
     result.mode = "local";
   } else if (boxed_in_cycles_ >= config_.done_after_cycles) {
     result.status = PlanStatus::kStuck;  // no drivable edge leaves the robot's cell
@@ -195,7 +195,7 @@ PlanResult NbvpPlanner::plan(const Pose2_5& robot, double /*t_s*/) {
     kept_.clear();
     result.mode = tree_.size() == 1 ? "boxed_in" : "no_gain";
   }
-  result.times.total_ms = ms_since(t_start);
+  result.set("total_ms", ms_since(t_start), 3);
   return result;
 }
 

@@ -102,7 +102,7 @@ void ExplorationPlanner::add_scan(const Scan& scan) {
   track_since_plan_W_.push_back(scan.origin_W - Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m));
 }
 
-void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, PlanResult& result) {
+void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, CycleReport& result) {
   const double h = 0.5 * config_.frontier_window_m;
   const Eigen::AlignedBox3d window(robot_W - Eigen::Vector3d(h, h, h), robot_W + Eigen::Vector3d(h, h, h));
   const auto t0 = Clock::now();
@@ -152,7 +152,7 @@ void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, PlanRe
 }
 
 std::vector<oto::ViewpointCosts> ExplorationPlanner::evaluate(const LocalViewpoints& local, const Pose2_5& robot,
-                                                         double t_s, PlanResult& result) {
+                                                         double t_s, CycleReport& result) {
   const oto::EvaluationConfig& ev = config_.oto.evaluation;
   std::vector<oto::EnclosedRegion> active;
   if (ev.enclosed_cost) {
@@ -249,7 +249,7 @@ std::optional<Path> ExplorationPlanner::path_through(const std::vector<size_t>& 
 
 PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   const auto t_start = Clock::now();
-  PlanResult result;
+  CycleReport result;
   const size_t searches0 = search_.searches(), expansions0 = search_.expansions();
   trav_.refresh();
   const Eigen::Vector3d base = robot.position_W;
@@ -271,7 +271,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   if (!robot_floor) {
     result.mode = "no_floor";
     result.times.total_ms = ms_since(t_start);
-    return result;  // keep the current path; the footprint marks the floor next scan
+    return result.to_result();  // keep the current path; the footprint marks the floor next scan
   }
 
   t0 = Clock::now();
@@ -295,7 +295,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
         result.path = std::move(*out);
         result.mode = "escape";
         result.times.total_ms = ms_since(t_start);
-        return result;
+        return result.to_result();
       }
     }
   }
@@ -526,7 +526,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   result.times.total_ms = ms_since(t_start);
   result.searches = search_.searches() - searches0;
   result.search_expansions = search_.expansions() - expansions0;
-  return result;
+  return result.to_result();
 }
 
 }  // namespace oto::planners::tare

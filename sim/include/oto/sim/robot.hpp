@@ -17,8 +17,8 @@ class Robot {
   virtual void on_scan(const Scan& scan, const Odometry& odom) = 0;
   // Every planning period.
   virtual RobotStatus plan(double t_s, const Odometry& odom) = 0;
-  // Every control step of dt_s.
-  virtual VelocityCommand control(const Odometry& odom, double dt_s) = 0;
+  // Every control step of dt_s, starting at sim time t_s.
+  virtual VelocityCommand control(double t_s, const Odometry& odom, double dt_s) = 0;
 };
 
 }  // namespace oto::sim

@@ -1,9 +1,12 @@
 #pragma once
-// What every exploration planner offers the apps (TARE/OTO's hierarchical
-// planner and the baselines): it is fed scans and the robot's own pose, and
-// answers each planning cycle with a path for the vehicle and a status.
+// What every method offers the robot: it is fed scans and the robot's own
+// pose, hears before each cycle what navigation did with its last goal, and
+// answers each planning cycle with a status, a motion goal (a path, or a
+// waypoint navigation drives to), a mode and its own statistics.
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "oto/core/pose.hpp"
 #include "oto/core/scan.hpp"
@@ -13,38 +16,37 @@ namespace oto::planners {
 
 enum class PlanStatus { kExploring, kDone, kStuck };
 
-struct StageTimes {
-  double frontiers_ms = 0, viewpoints_ms = 0, selection_ms = 0, global_ms = 0, paths_ms = 0, total_ms = 0;
-  double frontier_update_ms = 0;  // detecting the window's frontiers (selective or full), in frontiers_ms
-  double full_frontier_ms = -1;   // the full window detector, timed aside; -1: not measured
-  double enclosed_ms = 0, refinement_ms = 0;  // OTO stages, in selection_ms
+// When a method plans: every planning period, or only once navigation has
+// finished (or dropped) the last goal.
+enum class Replanning { kPeriodic, kWhenGoalDone };
+
+// What the robot's navigation tells the planner before each cycle.
+struct NavFeedback {
+  bool goal_active = false;     // a goal is still being driven
+  bool goal_reached = false;    // the last goal's end was reached since the last cycle
+  bool motion_refused = false;  // the body refused a step since the last cycle (contact)
+};
+
+// One named statistic of a planning cycle (a column of planner_cycles.csv).
+struct Stat {
+  std::string name;
+  double value = 0.0;
+  int decimals = 0;  // how it is written
 };
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kExploring;
-  Path path;                 // empty: keep going / stop
-  StageTimes times;
-  size_t frontier_cells = 0;
-  size_t viewpoint_candidates = 0;
-  size_t selected_viewpoints = 0;
-  size_t exploring_subspaces = 0;
-  size_t unreachable_subspaces = 0;  // exploring subspaces found out of reach (set when done)
-  size_t target_blocks = 0;
-  double target_weight = 0;    // uncovered surface + frontier cells in the horizon
-  double tour_gain = 0;
-  size_t searches = 0, search_expansions = 0;  // A* work this cycle
-  size_t frontier_mismatches = 0;  // measured: cells where the selective set and the full detector differ
-  bool enclosed = false;           // an enclosed sub-region was detected around the robot this cycle
-  size_t active_regions = 0;       // enclosed boxes steering c_r this cycle
-  size_t refined_clusters = 0;
-  std::string mode;          // "local", "global", "done", "stuck"
-};
+  Path path;                                  // the path to drive; empty: keep the current goal
+  std::optional<Eigen::Vector3d> waypoint_W;  // or a point for navigation to drive to
+  std::string mode;                           // the method's own words: "local", "global", "done", ...
+  std::vector<Stat> stats;                    // this cycle's statistics, in column order
+  // Simulated time this cycle costs: its goal takes effect only this long
+  // after the cycle started (0: at once).
+  double charged_time_s = 0.0;
 
-// What the robot's navigation tells the planner before each cycle.
-struct NavFeedback {
-  bool goal_active = false;       // a path is still being driven
-  bool goal_reached = false;      // the last path's end was reached since the last cycle
-  bool motion_refused = false;    // the body refused a step since the last cycle (contact)
+  // Sets a statistic (replacing one of the same name, in its place).
+  void set(const std::string& name, double value, int decimals = 0);
+  std::optional<double> stat(const std::string& name) const;
 };
 
 class Planner {
@@ -56,6 +58,7 @@ class Planner {
   virtual void on_navigation(const NavFeedback& feedback) { nav_ = feedback; }
   // One planning cycle from the robot's pose at sim time t_s.
   virtual PlanResult plan(const Pose2_5& robot, double t_s) = 0;
+  virtual Replanning replanning() const { return Replanning::kPeriodic; }
   // The planner's occupancy map, if it keeps one (saved with --save-map).
   virtual const perception::OccupancyMap* occupancy_map() const { return nullptr; }
 
@@ -65,5 +68,21 @@ class Planner {
  private:
   NavFeedback nav_;
 };
+
+inline void PlanResult::set(const std::string& name, double value, int decimals) {
+  for (Stat& s : stats)
+    if (s.name == name) {
+      s.value = value;
+      s.decimals = decimals;
+      return;
+    }
+  stats.push_back({name, value, decimals});
+}
+
+inline std::optional<double> PlanResult::stat(const std::string& name) const {
+  for (const Stat& s : stats)
+    if (s.name == name) return s.value;
+  return std::nullopt;
+}
 
 }  // namespace oto::planners

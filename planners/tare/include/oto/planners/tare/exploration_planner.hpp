@@ -25,6 +25,7 @@
 #include "oto/planners/oto/viewpoint_evaluation.hpp"
 #include "oto/planners/oto/viewpoint_refinement.hpp"
 #include "oto/planners/planner.hpp"
+#include "oto/planners/tare/cycle_report.hpp"
 #include "oto/planners/tare/frontier_inspection.hpp"
 #include "oto/planners/tare/subspaces.hpp"
 #include "oto/planners/tare/surface_coverage.hpp"
@@ -95,10 +96,10 @@ class ExplorationPlanner : public Planner {
   const FrontierInspection& inspection() const { return inspection_; }
 
  private:
-  void update_frontiers(const Eigen::Vector3d& robot_W, PlanResult& result);
+  void update_frontiers(const Eigen::Vector3d& robot_W, CycleReport& result);
   // OTO's evaluation: per-viewpoint costs (c_r from the enclosed boxes).
   std::vector<oto::ViewpointCosts> evaluate(const LocalViewpoints& local, const Pose2_5& robot, double t_s,
-                                       PlanResult& result);
+                                       CycleReport& result);
   std::optional<Path> path_through(const std::vector<size_t>& floor_cells);
   // The robot's floor component shrank to a pocket (the map refined the
   // obstacles it drove between: cars of a parking bay): a way out to the
