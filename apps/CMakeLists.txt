@@ -9,10 +9,10 @@ add_library(oto_robot_stack INTERFACE)
 target_include_directories(oto_robot_stack INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/explore)
 target_link_libraries(oto_robot_stack INTERFACE oto_sim oto_nav oto_planner_api)
 
-# oto_explore: one run. Planner parameters from the run's YAML files.
-add_library(oto_app_config explore/planner_config.cpp)
+# oto_explore: one run. The methods' registry and their parameters from the run's YAML files.
+add_library(oto_app_config explore/planner_config.cpp explore/methods.cpp)
 target_include_directories(oto_app_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/explore)
-target_link_libraries(oto_app_config PUBLIC oto_sim oto_planners oto_robot_stack oto_app_common PRIVATE yaml-cpp oto_warnings)
+target_link_libraries(oto_app_config PUBLIC oto_sim oto_planners oto_robot_stack oto_app_common PRIVATE oto_oracle yaml-cpp oto_warnings)
 
 add_executable(oto_explore explore/oto_explore.cpp)
 target_link_libraries(oto_explore PRIVATE oto_app_config oto_sim oto_render oto_oracle oto_planners oto_robot_stack oto_warnings)

@@ -64,3 +64,9 @@ add_library(oto_route route/src/route_planner.cpp)
 target_include_directories(oto_route PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/route/include)
 target_link_libraries(oto_route PUBLIC oto_planner_api PRIVATE oto_warnings)
 target_link_libraries(oto_planners INTERFACE oto_route)
+
+# The example planner (docs/adding-a-planner.md): the nearest reachable frontier.
+add_library(oto_nearest_frontier nearest_frontier/src/nearest_frontier.cpp)
+target_include_directories(oto_nearest_frontier PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/nearest_frontier/include)
+target_link_libraries(oto_nearest_frontier PUBLIC oto_planner_api oto_perception PRIVATE oto_warnings)
+target_link_libraries(oto_planners INTERFACE oto_nearest_frontier)

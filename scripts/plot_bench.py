@@ -157,9 +157,14 @@ def plot_runtime(world, methods, plots):
     edges = np.linspace(0.0, t_end + 1.0, 81)
     mid = 0.5 * (edges[:-1] + edges[1:])
     for m, cycles in data.items():
-        t = np.concatenate([column(c, "t_s") for c in cycles])
         for ax, name in ((af, "frontier_update_ms"), (ap, "total_ms")):
-            v = np.concatenate([column(c, name) for c in cycles])
+            # Each method reports its own statistics: plot the ones it has.
+            rows = [[r for r in c if r.get(name)] for c in cycles]
+            rows = [c for c in rows if c]
+            if not rows:
+                continue
+            t = np.concatenate([column(c, "t_s") for c in rows])
+            v = np.concatenate([column(c, name) for c in rows])
             idx = np.digitize(t, edges) - 1
             mean = np.array([v[idx == i].mean() if np.any(idx == i) else np.nan for i in range(len(mid))])
             ax.plot(mid, mean, color=col[m], label=f"{m} (median {np.median(v):.2f} ms)")

@@ -105,3 +105,14 @@ add_executable(test_baselines_mini scenario/test_baselines_mini.cpp)
 target_link_libraries(test_baselines_mini PRIVATE oto_app_config oto_sim oto_planners GTest::gtest_main oto_warnings)
 target_compile_definitions(test_baselines_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_baselines_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+
+# The robot's software between planner and body (apps::RobotStack, nav).
+add_executable(test_robot_stack nav/test_robot_stack.cpp)
+target_link_libraries(test_robot_stack PRIVATE oto_robot_stack GTest::gtest_main oto_warnings)
+gtest_discover_tests(test_robot_stack DISCOVERY_TIMEOUT 60)
+
+# Methods through the registry (the example planner on mini).
+add_executable(test_methods_mini scenario/test_methods_mini.cpp)
+target_link_libraries(test_methods_mini PRIVATE oto_app_config GTest::gtest_main oto_warnings)
+target_compile_definitions(test_methods_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_methods_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)

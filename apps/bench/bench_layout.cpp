@@ -81,6 +81,7 @@ void remove_staging(const fs::path& out, const TrialKey& key) {
     if (name.compare(0, prefix.size(), prefix) == 0) stale.push_back(it->path());
   }
   for (const auto& p : stale) fs::remove_all(p, ec);
+  if (fs::is_directory(dir, ec) && !is_finished(out, key)) fs::remove_all(dir, ec);
 }
 
 namespace {

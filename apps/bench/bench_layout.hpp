@@ -36,8 +36,9 @@ fs::path trial_dir(const fs::path& out, const TrialKey& key);
 bool is_finished(const fs::path& out, const TrialKey& key);
 
 // Removes seed-<k>.partial-* (oto_explore's staging folders and the .old
-// folders of an interrupted replace) of this trial. Only call it for trials
-// no running process is writing.
+// folders of an interrupted replace) of this trial, and its folder if that
+// holds no summary.json (a trial of this bench that never finished). Only
+// call it for trials no running process is writing.
 void remove_staging(const fs::path& out, const TrialKey& key);
 
 // What the report, the cap and the check read from a finished trial.

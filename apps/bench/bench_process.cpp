@@ -177,15 +177,12 @@ int run_logged(const std::vector<std::string>& argv, const std::filesystem::path
 }
 
 std::vector<std::string> explore_methods(const std::filesystem::path& oto_explore) {
-  std::istringstream help(capture_stdout({oto_explore.string(), "--help"}));
+  // One method a line: its name, then its description.
+  std::istringstream listing(capture_stdout({oto_explore.string(), "--list-methods"}));
   std::vector<std::string> methods;
-  for (std::string line; std::getline(help, line);) {
-    if (line.rfind("methods:", 0) != 0) continue;
-    std::istringstream list(line.substr(8));
-    for (std::string m; std::getline(list, m, ',');) {
-      const size_t b = m.find_first_not_of(' '), e = m.find_last_not_of(' ');
-      if (b != std::string::npos) methods.push_back(m.substr(b, e - b + 1));
-    }
+  for (std::string line; std::getline(listing, line);) {
+    std::istringstream words(line);
+    if (std::string name; words >> name) methods.push_back(name);
   }
   return methods;
 }

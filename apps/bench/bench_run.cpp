@@ -264,7 +264,8 @@ class Bench {
                                      "--seed",
                                      std::to_string(key.seed),
                                      "--out",
-                                     trial_dir(opt_.out, key).string()};
+                                     trial_dir(opt_.out, key).string(),
+                                     "--replace"};
     for (const auto& c : spec_.configs) argv.insert(argv.end(), {"--config", c});
     if (!variant.config.empty()) argv.insert(argv.end(), {"--config", variant.config.string()});
     if (key.method != kCapMethod && state_.at(key.world).cap)

@@ -30,7 +30,20 @@ JsonObject make_summary(const RunIdentity& id, const RunResult& r) {
   return j;
 }
 
-RunOutput::RunOutput(fs::path out_dir) : out_dir_(std::move(out_dir)) {
+void RunOutput::check_target(const fs::path& out_dir, bool replace) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(out_dir, ec);
+  if (!fs::exists(st)) return;
+  if (!fs::is_directory(st)) throw InputError(out_dir.string(), "", "exists and is not a folder; not replaced");
+  const bool earlier_run = fs::is_regular_file(out_dir / "summary.json") && fs::is_regular_file(out_dir / "metrics.csv") &&
+                           fs::is_regular_file(out_dir / "trajectory.csv");
+  if (!earlier_run)
+    throw InputError(out_dir.string(), "", "exists and is not the folder of an earlier run; not replaced");
+  if (!replace) throw InputError(out_dir.string(), "", "holds an earlier run; pass --replace to replace it");
+}
+
+RunOutput::RunOutput(fs::path out_dir, bool replace) : out_dir_(std::move(out_dir)), replace_(replace) {
+  check_target(out_dir_, replace_);
   std::error_code ec;
   const fs::path parent = fs::absolute(out_dir_).parent_path();
   fs::create_directories(parent, ec);
@@ -90,6 +103,7 @@ void RunOutput::write_trajectory(const RunResult& r) const {
 }
 
 void RunOutput::commit() {
+  check_target(out_dir_, replace_);
   std::error_code ec;
   if (fs::exists(out_dir_)) {
     // Move the old results aside first so a failure never leaves neither.

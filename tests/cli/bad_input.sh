@@ -84,5 +84,34 @@ if [[ $rc -ne 0 || ! -f "$T/nbvp/summary.json" ]] || ! grep -q "no effect with -
   echo "FAIL full_frontier_on_nbvp: exit $rc"; cat "$T/stderr"; fails=$((fails+1))
 fi
 
+# --out never destroys what it did not write: a user's folder or file is
+# refused (exit 2, one line, untouched); an earlier run needs --replace.
+out_case() {  # out_case NAME PATTERN OUT [ARGS...]: exit 2, one line naming OUT
+  local name="$1" pattern="$2" out="$3"; shift 3
+  "$BIN" --world "$T/ok.yaml" --method route --out "$out" --no-render "$@" > /dev/null 2> "$T/stderr"
+  local rc=$?
+  if [[ $rc -ne 2 || $(wc -l < "$T/stderr") -ne 1 ]] || ! grep -q -- "$pattern" "$T/stderr"; then
+    echo "FAIL $name: exit $rc"; cat "$T/stderr"; fails=$((fails+1))
+  fi
+}
+mkdir -p "$T/mine" && echo precious > "$T/mine/notes.txt"
+out_case out_user_folder "not the folder of an earlier run" "$T/mine" --replace
+[[ "$(cat "$T/mine/notes.txt" 2> /dev/null)" == precious && $(ls "$T/mine" | wc -l) -eq 1 ]] \
+  || { echo "FAIL out_user_folder: the folder was touched"; fails=$((fails+1)); }
+echo precious > "$T/myfile"
+out_case out_file "is not a folder" "$T/myfile" --replace
+[[ "$(cat "$T/myfile")" == precious ]] || { echo "FAIL out_file: the file was touched"; fails=$((fails+1)); }
+"$BIN" --world "$T/ok.yaml" --method route --out "$T/run1" --no-render > /dev/null 2>&1 || { echo "FAIL first run"; fails=$((fails+1)); }
+out_case out_earlier_run "pass --replace" "$T/run1"
+touch "$T/run1/marker"
+"$BIN" --world "$T/ok.yaml" --method route --out "$T/run1" --no-render --replace > /dev/null 2> "$T/stderr" \
+  && [[ -f "$T/run1/summary.json" && ! -e "$T/run1/marker" ]] \
+  || { echo "FAIL out_replace: an earlier run is not replaced with --replace"; cat "$T/stderr"; fails=$((fails+1)); }
+
+# The registry, as --list-methods prints it (oto_bench reads the same list).
+listed=$("$BIN" --list-methods | awk '{print $1}' | tr '\n' ' ')
+[[ "$listed" == "route tare oto nbvp gbp oracle nearest_frontier " ]] \
+  || { echo "FAIL list_methods: '$listed'"; fails=$((fails+1)); }
+
 [[ $fails -eq 0 ]] && echo "all bad-input cases rejected" || echo "$fails failures"
 exit $((fails > 0))

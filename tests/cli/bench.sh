@@ -115,14 +115,15 @@ for k in 1 2; do "$BENCH" "${CAP[@]}" --shard "$k/2" --out "$T/cap-$k" > /dev/nu
 "$BENCH" --resume --out "$T/cap-merged" --jobs 2 --no-plots > "$T/cap-resume.log" 2>&1 || fail "resume after merge: exit $?"
 cmp "$T/cap/table.csv" "$T/cap-merged/table.csv" && echo "ok   cap: shards + merge + resume = whole" || fail "capped tables differ"
 
-# Every method of oto_explore runs under the bench; the oracle gets its own section.
+# Every method of oto_explore runs under the bench (the example planner too);
+# the oracle gets its own section.
 # With renders: the methods' renders side by side (plots/mini_methods.png).
-"$BENCH" --worlds mini --methods oto,nbvp,gbp,oracle --trials 1 --cache-dir "$T/cache" \
+"$BENCH" --worlds mini --methods oto,nbvp,gbp,oracle,nearest_frontier --trials 1 --cache-dir "$T/cache" \
   --out "$T/all" > "$T/all.log" 2>&1 || fail "bench of every method: exit $?"
 if /usr/bin/python3 -c "import matplotlib" 2> /dev/null; then
   [[ -s "$T/all/plots/mini_methods.png" ]] && echo "ok   renders side by side" || fail "no plots/mini_methods.png: $(cat "$T/all/plots/plot.log")"
 fi
-[[ $(tail -n +2 "$T/all/table.csv" | wc -l) -eq 4 ]] || fail "table.csv should have 4 rows: $(cat "$T/all/table.csv")"
+[[ $(tail -n +2 "$T/all/table.csv" | wc -l) -eq 5 ]] || fail "table.csv should have 5 rows: $(cat "$T/all/table.csv")"
 grep -q "## Against the oracle" "$T/all/table.md" && grep -q "^| mini | nbvp | [0-9.]* | [0-9.]* |$" "$T/all/table.md" \
   && echo "ok   nbvp, gbp, oracle: in the table, as multiples of the oracle" || fail "no oracle section for nbvp in table.md"
 

@@ -22,9 +22,14 @@ JsonObject make_summary(const RunIdentity& id, const RunResult& result);
 
 class RunOutput {
  public:
-  // Creates the staging folder beside out_dir. Throws InputError if the parent
-  // of out_dir cannot be created or written.
-  explicit RunOutput(std::filesystem::path out_dir);
+  // Throws InputError (naming out_dir) unless out_dir is free: absent, or,
+  // with replace, the folder of an earlier run (it holds summary.json,
+  // metrics.csv and trajectory.csv). A file, or a folder of anything else,
+  // is never replaced.
+  static void check_target(const std::filesystem::path& out_dir, bool replace);
+  // Checks out_dir, then creates the staging folder beside it. Throws
+  // InputError if out_dir is not free or its parent cannot be written.
+  explicit RunOutput(std::filesystem::path out_dir, bool replace = false);
   ~RunOutput();  // removes the staging folder unless commit() succeeded
   RunOutput(const RunOutput&) = delete;
   RunOutput& operator=(const RunOutput&) = delete;
@@ -35,12 +40,14 @@ class RunOutput {
   // collisions.csv (t, x, y, z of each contact), only if there were any.
   void write_collisions(const RunResult& result) const;
   void write_text(const std::string& name, const std::string& text) const;
-  // Replaces out_dir (if it exists) by the staging folder.
+  // Moves the staging folder to out_dir, replacing an earlier run there
+  // (checked again: the folder may have changed while the run went on).
   void commit();
 
  private:
   std::filesystem::path out_dir_;
   std::filesystem::path staging_;
+  bool replace_ = false;
   bool committed_ = false;
 };
 
