@@ -11,6 +11,7 @@ target_link_libraries(oto_planner_api INTERFACE oto_core oto_perception)
 add_library(oto_tare
   tare/src/cycle_report.cpp
   tare/src/exploration_planner.cpp
+  tare/src/strategies.cpp
   tare/src/frontier_inspection.cpp
   tare/src/subspaces.cpp
   tare/src/surface_coverage.cpp
@@ -20,20 +21,22 @@ add_library(oto_tare
   tare/src/viewpoints.cpp
 )
 target_include_directories(oto_tare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tare/include)
-target_link_libraries(oto_tare PUBLIC oto_planner_api oto_perception oto_atsp oto_oto PRIVATE oto_warnings)
+# The config carries OTO's switches (oto_config.hpp, plain data) for the
+# oto module's factory; TARE's code calls none of OTO's.
+target_include_directories(oto_tare PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/oto/include)
+target_link_libraries(oto_tare PUBLIC oto_planner_api oto_perception oto_atsp PRIVATE oto_warnings)
 
-# OTO's contributions (paper §III): selective frontiers, enclosed sub-regions
-# and viewpoint costs, refinement. The only module that links PCL. Its
-# refinement works on TARE's viewpoints, and TARE's pipeline calls it: the two
-# static libraries depend on each other until OTO's parts become strategies.
+# OTO's contributions (paper §III) as strategies of TARE's pipeline:
+# selective frontiers, enclosed sub-regions and viewpoint costs, refinement.
+# The only module that links PCL.
 add_library(oto_oto
+  oto/src/oto_planner.cpp
   oto/src/frontier_tracker.cpp
   oto/src/enclosed_region.cpp
   oto/src/viewpoint_evaluation.cpp
   oto/src/viewpoint_refinement.cpp
 )
 target_include_directories(oto_oto PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/oto/include)
-target_include_directories(oto_oto PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tare/include)
 target_link_libraries(oto_oto PUBLIC oto_perception oto_atsp oto_tare PRIVATE oto_warnings
   pcl_common pcl_kdtree pcl_search pcl_features pcl_sample_consensus pcl_segmentation pcl_filters)
 

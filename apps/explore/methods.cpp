@@ -6,6 +6,7 @@
 #include "oto/planners/gbp/gbp.hpp"
 #include "oto/planners/nbvp/nbvp.hpp"
 #include "oto/planners/nearest_frontier/nearest_frontier.hpp"
+#include "oto/planners/oto/oto_planner.hpp"
 #include "oto/planners/route/route_planner.hpp"
 #include "oto/planners/tare/exploration_planner.hpp"
 #include "oto/sim/errors.hpp"
@@ -124,7 +125,10 @@ MethodRun tare_run(const MethodContext& ctx, const char* method) {
   config.measure_full_frontier = ctx.measure_full_frontier;
   MethodRun run;
   const Pose2_5 start = ctx.scenario.start();
-  run.build = [config, start] { return std::make_unique<planners::tare::ExplorationPlanner>(config, start); };
+  run.build = [config, start]() -> std::unique_ptr<planners::Planner> {
+    if (config.oto.any()) return planners::oto::make_planner(config, start);
+    return std::make_unique<planners::tare::ExplorationPlanner>(config, start);
+  };
   run.report = [config](sim::JsonObject& summary, const sim::RunOutput&, const std::vector<CycleRecord>& cycles) {
     report_tare(config, summary, cycles);
   };

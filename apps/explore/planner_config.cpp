@@ -94,7 +94,7 @@ void read_enclosed(const Section& s, planners::oto::EnclosedRegionDetector::Conf
   validate_in(s, c);
 }
 
-void read_oto(const Section& s, planners::tare::OtoConfig& c) {
+void read_oto(const Section& s, planners::oto::OtoConfig& c) {
   s.allow_only({"selective_frontiers", "enclosed_cost", "path_cost", "direction_cost", "refinement", "w_r", "w_l",
                 "w_d", "refinement_radius_m", "enclosed_redetect_m", "enclosed_redetect_s", "enclosed"});
   s.maybe("selective_frontiers", c.selective_frontiers);
@@ -240,8 +240,8 @@ planners::tare::ExplorationConfig scene_defaults(bool multi_level) {
   return c;
 }
 
-planners::tare::OtoConfig oto_all_on() {
-  planners::tare::OtoConfig o;  // parameters: paper Table I and §IV (the defaults)
+planners::oto::OtoConfig oto_all_on() {
+  planners::oto::OtoConfig o;  // parameters: paper Table I and §IV (the defaults)
   o.selective_frontiers = true;
   o.evaluation.enclosed_cost = o.evaluation.path_cost = o.evaluation.direction_cost = true;
   o.refinement = true;

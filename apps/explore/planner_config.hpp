@@ -19,7 +19,7 @@ namespace oto::apps {
 planners::tare::ExplorationConfig scene_defaults(bool multi_level);
 
 // OTO with every contribution on, at the paper's parameters (Table I, §IV).
-planners::tare::OtoConfig oto_all_on();
+planners::oto::OtoConfig oto_all_on();
 
 // Applies the `planner:` sections of the files in order. Throws
 // sim::InputError naming the file and the key on unknown keys, wrong types

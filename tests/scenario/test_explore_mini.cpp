@@ -8,6 +8,7 @@
 #include "mini_scenario.hpp"
 #include "oto/sim/scenario.hpp"
 #include "planner_config.hpp"
+#include "oto/planners/oto/oto_planner.hpp"
 #include "robot_stack.hpp"
 
 namespace oto {
@@ -49,7 +50,7 @@ TEST(OtoMini, ExploresToCompletionAndSelectiveFrontiersMatchTheFullDetector) {
   planners::tare::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1, "oto");
   config.measure_full_frontier = true;
   ASSERT_TRUE(config.oto.selective_frontiers && config.oto.refinement && config.oto.evaluation.enclosed_cost);
-  apps::RobotStack driver(std::make_unique<planners::tare::ExplorationPlanner>(config, scenario.start()),
+  apps::RobotStack driver(planners::oto::make_planner(config, scenario.start()),
                           scenario.config().follower);
   const sim::RunResult r = run_and_check(scenario, driver);
   size_t mismatches = 0, measured = 0, refined = 0;

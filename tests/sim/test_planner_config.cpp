@@ -100,7 +100,7 @@ TEST_F(PlannerConfigErrors, OtoSection) {
 // The paper's parameters (Table I, §IV) are OTO's defaults, and every
 // ablation file switches exactly what its name says.
 TEST(PlannerConfig, OtoDefaultsAndAblations) {
-  const planners::tare::OtoConfig o = oto_all_on();
+  const planners::oto::OtoConfig o = oto_all_on();
   EXPECT_TRUE(o.selective_frontiers && o.refinement && o.evaluation.enclosed_cost && o.evaluation.path_cost &&
               o.evaluation.direction_cost);
   EXPECT_EQ(o.enclosed.sample_radius_m, 1.0);
@@ -123,7 +123,7 @@ TEST(PlannerConfig, OtoDefaultsAndAblations) {
   written.oto.enclosed.min_occupied_quadrants = 4;
   written.oto.enclosed_redetect_m = written.oto.enclosed_redetect_s = 0.0;
   apply_planner_sections({kConfigs / "oto.yaml"}, written, true);
-  const planners::tare::OtoConfig& w = written.oto;
+  const planners::oto::OtoConfig& w = written.oto;
   EXPECT_TRUE(w.selective_frontiers && w.refinement && w.evaluation.enclosed_cost && w.evaluation.path_cost &&
               w.evaluation.direction_cost);
   EXPECT_EQ(w.evaluation.w_r, o.evaluation.w_r);
@@ -139,7 +139,7 @@ TEST(PlannerConfig, OtoDefaultsAndAblations) {
   EXPECT_EQ(w.enclosed.min_occupied_quadrants, o.enclosed.min_occupied_quadrants);
   EXPECT_EQ(w.enclosed_redetect_m, o.enclosed_redetect_m);
   EXPECT_EQ(w.enclosed_redetect_s, o.enclosed_redetect_s);
-  auto flags = [](const planners::tare::OtoConfig& c) {
+  auto flags = [](const planners::oto::OtoConfig& c) {
     return std::vector<bool>{c.selective_frontiers, c.evaluation.enclosed_cost, c.evaluation.path_cost,
                              c.evaluation.direction_cost, c.refinement};
   };

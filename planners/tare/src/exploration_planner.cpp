@@ -12,33 +12,6 @@
 
 namespace oto::planners::tare {
 
-namespace {
-
-using Clock = WallClock;
-
-// The map's occupied surface points in the box (the enclosed-region cloud).
-std::vector<Eigen::Vector3d> occupied_points_in(const perception::OccupancyMap& map, const Eigen::AlignedBox3d& box_W) {
-  std::vector<Eigen::Vector3d> points;
-  const auto lo = map.local_W(box_W.min()), hi = map.local_W(box_W.max());
-  const auto& dims = map.grid().dims();
-  for (int64_t z = std::max<int64_t>(lo.z(), 0); z <= std::min<int64_t>(hi.z(), dims.z() - 1); ++z)
-    for (int64_t y = std::max<int64_t>(lo.y(), 0); y <= std::min<int64_t>(hi.y(), dims.y() - 1); ++y)
-      for (int64_t x = std::max<int64_t>(lo.x(), 0); x <= std::min<int64_t>(hi.x(), dims.x() - 1); ++x) {
-        const size_t i = map.grid().index_of_local(x, y, z);
-        if (map.state(i) == perception::CellState::kOccupied) points.push_back(map.surface_W(i));
-      }
-  return points;
-}
-
-}  // namespace
-
-void OtoConfig::validate() const {
-  if (!(enclosed_redetect_m >= 0.0)) throw std::invalid_argument("enclosed_redetect_m: must be >= 0");
-  if (!(enclosed_redetect_s >= 0.0)) throw std::invalid_argument("enclosed_redetect_s: must be >= 0");
-  evaluation.validate();
-  enclosed.validate();
-  refine.validate();
-}
 
 void ExplorationConfig::validate() const {
   map.validate();
@@ -50,7 +23,6 @@ void ExplorationConfig::validate() const {
   atsp.validate();
   inspection.validate();
   commitment.validate();
-  oto.validate();
   if (!(frontier_window_m > 0.0)) throw std::invalid_argument("frontier_window_m: must be > 0");
   if (frontier_cluster_min_cells < 1) throw std::invalid_argument("frontier_cluster_min_cells: must be >= 1");
   if (local_tour_kicks < 1) throw std::invalid_argument("local_tour_kicks: must be >= 1");
@@ -58,8 +30,9 @@ void ExplorationConfig::validate() const {
     throw std::invalid_argument("global_tour_kicks: must be >= 1, or -1 for the solver's default (500 + 20 n)");
 }
 
-ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Pose2_5& start)
+ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Pose2_5& start, Strategies strategies)
     : config_(config),
+      strategies_(std::move(strategies)),
       map_((config.validate(), perception::OccupancyMap::for_start(config.map, start.position_W.z()))),
       trav_(map_, config.traversability),
       escape_trav_(map_,
@@ -85,18 +58,18 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
       }()),
       rng_(config.seed),
       inspection_(config.inspection),
-      enclosed_detector_(config.oto.enclosed),
-      commitment_(config.commitment) {}
+      commitment_(config.commitment) {
+  if (config_.oto.any() && !strategies_.for_oto_parts)
+    throw std::invalid_argument("oto: OTO's parts are switched on: build the planner with planners::oto::make_planner");
+  if (!strategies_.frontiers || !strategies_.ranking)
+    throw std::invalid_argument("strategies: a frontier detector and a ranking are required");
+}
 
 void ExplorationPlanner::add_scan(const Scan& scan) {
   const std::vector<size_t>& changed =
       map_.insert_from_vehicle(scan, config_.viewpoints.sensor_height_m, config_.traversability.footprint_radius_m,
                                config_.traversability.body_height_m);
-  if (config_.oto.selective_frontiers) {
-    changed_since_plan_.insert(changed_since_plan_.end(), changed.begin(), changed.end());
-    const std::vector<size_t>& occupancy = map_.occupancy_changes();
-    occupancy_changed_since_plan_.insert(occupancy_changed_since_plan_.end(), occupancy.begin(), occupancy.end());
-  }
+  strategies_.frontiers->note_changes(changed, map_.occupancy_changes());
   trav_.note_last_insert();
   coverage_.update(scan);
   track_since_plan_W_.push_back(scan.origin_W - Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m));
@@ -105,21 +78,9 @@ void ExplorationPlanner::add_scan(const Scan& scan) {
 void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, CycleReport& result) {
   const double h = 0.5 * config_.frontier_window_m;
   const Eigen::AlignedBox3d window(robot_W - Eigen::Vector3d(h, h, h), robot_W + Eigen::Vector3d(h, h, h));
-  const auto t0 = Clock::now();
-  std::vector<size_t> inside;
-  if (config_.oto.selective_frontiers) {
-    // OTO: only the cells changed since the last cycle (and their
-    // neighbours) are re-checked; the window's frontiers are then read off
-    // the tracker's set, which equals the full detector's (tested, and
-    // counted in runs with measure_full_frontier).
-    tracker_.update(map_, changed_since_plan_, occupancy_changed_since_plan_);
-    changed_since_plan_.clear();
-    occupancy_changed_since_plan_.clear();
-    inside = tracker_.cells_in(window);
-  } else {
-    // TARE's full detection: every cell of the window, every cycle.
-    inside = perception::FullFrontierDetector().detect(map_, window);
-  }
+  const auto t0 = WallClock::now();
+  // TARE's full detection, or OTO's selective updating (strategies_).
+  const std::vector<size_t> inside = strategies_.frontiers->detect(map_, window);
   // The detection proper (what OTO speeds up); the bookkeeping below is the
   // same for both methods.
   result.times.frontier_update_ms = ms_since(t0);
@@ -141,50 +102,14 @@ void ExplorationPlanner::update_frontiers(const Eigen::Vector3d& robot_W, CycleR
   std::merge(kept.begin(), kept.end(), inside.begin(), inside.end(), std::back_inserter(merged));
   frontiers_.swap(merged);
   if (!config_.measure_full_frontier) return;
-  const auto t1 = Clock::now();
+  const auto t1 = WallClock::now();
   const std::vector<size_t> full = perception::FullFrontierDetector().detect(map_, window);
   result.times.full_frontier_ms = ms_since(t1);
-  if (config_.oto.selective_frontiers) {
+  if (strategies_.frontiers->incremental()) {
     std::vector<size_t> diff;
     std::set_symmetric_difference(full.begin(), full.end(), inside.begin(), inside.end(), std::back_inserter(diff));
     result.frontier_mismatches = diff.size();
   }
-}
-
-std::vector<oto::ViewpointCosts> ExplorationPlanner::evaluate(const LocalViewpoints& local, const Pose2_5& robot,
-                                                         double t_s, CycleReport& result) {
-  const oto::EvaluationConfig& ev = config_.oto.evaluation;
-  std::vector<oto::EnclosedRegion> active;
-  if (ev.enclosed_cost) {
-    const auto t0 = Clock::now();
-    const auto& ec = config_.oto.enclosed;
-    const Eigen::Vector3d& base = robot.position_W;
-    const Eigen::Vector3d half(0.5 * ec.box_size_xy_m, 0.5 * ec.box_size_xy_m, 0.0);
-    const Eigen::AlignedBox3d box(base - half, base + half + Eigen::Vector3d(0, 0, ec.box_height_m));
-    const bool due = !last_detection_W_ || (base - *last_detection_W_).norm() >= config_.oto.enclosed_redetect_m ||
-                     t_s - last_detection_s_ >= config_.oto.enclosed_redetect_s;
-    if (due) {
-      last_detection_W_ = base;
-      last_detection_s_ = t_s;
-      if (const auto region = enclosed_detector_.detect(occupied_points_in(map_, box), base)) {
-        enclosed_regions_.add(*region);
-        result.enclosed = true;
-      }
-    }
-    std::vector<Eigen::Vector3d> positions;
-    for (const Viewpoint& v : local.viewpoints) positions.push_back(v.base_W);
-    active = enclosed_regions_.update(positions, local.horizon_W);
-    result.active_regions = active.size();
-    result.times.enclosed_ms = ms_since(t0);
-  }
-  std::vector<oto::ViewpointCosts> costs(local.viewpoints.size());
-  for (size_t i = 0; i < costs.size(); ++i) {
-    const Viewpoint& v = local.viewpoints[i];
-    if (ev.enclosed_cost) costs[i].c_r = sub_region_cost(v.base_W, active);
-    costs[i].c_l = v.path_distance_m;
-    if (ev.direction_cost) costs[i].c_d = oto::direction_cost(robot.position_W, robot.yaw_rad, v.base_W);
-  }
-  return costs;
 }
 
 Path ExplorationPlanner::smooth(const std::vector<size_t>& cells) const {
@@ -248,88 +173,108 @@ std::optional<Path> ExplorationPlanner::path_through(const std::vector<size_t>& 
 }
 
 PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
-  const auto t_start = Clock::now();
-  CycleReport result;
+  const auto t_start = WallClock::now();
+  CycleReport report;
   const size_t searches0 = search_.searches(), expansions0 = search_.expansions();
+  Cycle c;
+  c.t_s = t_s;
+  const bool whole = run_cycle(robot, c, report);
+  report.times.total_ms = ms_since(t_start);
+  if (whole) {
+    report.searches = search_.searches() - searches0;
+    report.search_expansions = search_.expansions() - expansions0;
+  }
+  return report.to_result();
+}
+
+// One cycle, stage by stage (each times itself into the report). False when
+// it ended before the viewpoints (no floor, or a way out of a pocket).
+bool ExplorationPlanner::run_cycle(const Pose2_5& robot, Cycle& c, CycleReport& report) {
   trav_.refresh();
-  const Eigen::Vector3d base = robot.position_W;
-  roadmap_.add_pose(base, trav_);
+  c.base_W = robot.position_W;
+  roadmap_.add_pose(c.base_W, trav_);
   // Where the robot went since the last plan, for arrival at a viewpoint.
-  std::vector<Eigen::Vector3d> track_W;
-  track_W.swap(track_since_plan_W_);
-  track_W.push_back(base);
+  c.track_W.swap(track_since_plan_W_);
+  c.track_W.push_back(c.base_W);
+  c.eye_W = c.base_W + Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m);
+  frontier_stage(c, report);
+  if (!ground_stage(c, report)) return false;
+  viewpoint_stage(c, report);
+  global_stage(c, report);
+  local_tour_stage(robot, c, report);
+  goal_stage(c, report);
+  return true;
+}
 
-  auto t0 = Clock::now();
-  update_frontiers(base, result);
-  const Eigen::Vector3d eye = base + Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m);
-  const auto open_clusters =
-      cluster_frontiers(map_, inspection_.update(map_, frontiers_, eye), config_.frontier_cluster_min_cells);
-  result.times.frontiers_ms = ms_since(t0);
-  result.frontier_cells = frontiers_.size();
+void ExplorationPlanner::frontier_stage(Cycle& c, CycleReport& report) {
+  const auto t0 = WallClock::now();
+  update_frontiers(c.base_W, report);
+  c.open_clusters = cluster_frontiers(map_, inspection_.update(map_, frontiers_, c.eye_W),
+                                      config_.frontier_cluster_min_cells);
+  report.times.frontiers_ms = ms_since(t0);
+  report.frontier_cells = frontiers_.size();
+}
 
-  const auto robot_floor = trav_.floor_near(base + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0);
+bool ExplorationPlanner::ground_stage(Cycle& c, CycleReport& report) {
+  const auto robot_floor = trav_.floor_near(c.base_W + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0);
   if (!robot_floor) {
-    result.mode = "no_floor";
-    result.times.total_ms = ms_since(t_start);
-    return result.to_result();  // keep the current path; the footprint marks the floor next scan
+    report.mode = "no_floor";
+    return false;  // keep the current path; the footprint marks the floor next scan
   }
-
-  t0 = Clock::now();
   const double reach = 1.5 * config_.viewpoints.horizon_size_m;
-  size_t start_cell = *robot_floor;  // where the robot's paths start
-  std::optional<perception::DistanceField> field;
-  field.emplace(trav_, start_cell, reach);
-  if (field->num_reached() < kPocketCells) {
-    if (auto out = escape_path(base)) {
-      const Eigen::Vector3d end_W = out->waypoints_W.back();
-      const auto end_cell = trav_.floor_under(end_W);
-      if (end_cell && (end_W - base).head<2>().norm() <= map_.resolution_m()) {
-        // The way out ends within a cell of the robot: floor_near picked an
-        // isolated cell beside the main ground the robot stands on (a tie
-        // between neighbouring columns), and escaping would be a no-op
-        // repeated every cycle (garage oto seed 10). Plan from the main ground.
-        start_cell = *end_cell;
-        field.emplace(trav_, start_cell, reach);
-      } else {
-        commitment_.reset();
-        result.path = std::move(*out);
-        result.mode = "escape";
-        result.times.total_ms = ms_since(t_start);
-        return result.to_result();
-      }
-    }
+  c.start_cell = *robot_floor;
+  c.field.emplace(trav_, c.start_cell, reach);
+  if (c.field->num_reached() >= kPocketCells) return true;
+  auto out = escape_path(c.base_W);
+  if (!out) return true;
+  const Eigen::Vector3d end_W = out->waypoints_W.back();
+  const auto end_cell = trav_.floor_under(end_W);
+  if (end_cell && (end_W - c.base_W).head<2>().norm() <= map_.resolution_m()) {
+    // The way out ends within a cell of the robot: floor_near picked an
+    // isolated cell beside the main ground the robot stands on (a tie
+    // between neighbouring columns), and escaping would be a no-op repeated
+    // every cycle. Plan from the main ground.
+    c.start_cell = *end_cell;
+    c.field.emplace(trav_, c.start_cell, reach);
+    return true;
   }
-  const perception::DistanceField& robot_field = *field;
-  LocalViewpoints local =
-      build_viewpoints(trav_, coverage_, frontiers_, robot_field, base, config_.viewpoints, &blocked_sight_);
-  result.viewpoint_candidates = local.num_candidates;
-  result.target_blocks = local.targets.size();
-  for (const auto& t : local.targets) result.target_weight += t.weight;
+  commitment_.reset();
+  report.path = std::move(*out);
+  report.mode = "escape";
+  return false;
+}
+
+void ExplorationPlanner::viewpoint_stage(Cycle& c, CycleReport& report) {
+  const auto t0 = WallClock::now();
+  c.local = build_viewpoints(trav_, coverage_, frontiers_, *c.field, c.base_W, config_.viewpoints, &blocked_sight_);
+  report.viewpoint_candidates = c.local.num_candidates;
+  report.target_blocks = c.local.targets.size();
+  for (const auto& t : c.local.targets) report.target_weight += t.weight;
   // Give up on targets the map says the robot sees from where it stands, but
   // which its scans have not covered after a few cycles (the map's line of
   // sight and a block's cells are approximations of what the sensor gets).
-  for (const TargetBlock& t : local.targets) {
-    if (!sees(map_, eye, t.position_W, coverage_.coverage_range_m(), config_.viewpoints)) continue;
+  for (const TargetBlock& t : c.local.targets) {
+    if (!sees(map_, c.eye_W, t.position_W, coverage_.coverage_range_m(), config_.viewpoints)) continue;
     if (++seen_from_robot_[t.cell] >= kGiveUpCycles)
-      for (size_t c : t.cells) coverage_.give_up(c);
+      for (size_t cell : t.cells) coverage_.give_up(cell);
   }
-  result.times.viewpoints_ms = ms_since(t0);
+  report.times.viewpoints_ms = ms_since(t0);
+}
 
-  t0 = Clock::now();
-  subspaces_.update_from_local(local, config_.viewpoints.lattice_resolution_m);
+// The subspaces' states, and the global tour over the exploring ones, priced
+// on the roadmap of visited poses.
+void ExplorationPlanner::global_stage(Cycle& c, CycleReport& report) {
+  const auto t0 = WallClock::now();
+  subspaces_.update_from_local(c.local, config_.viewpoints.lattice_resolution_m);
   // A covered cell reopens once it holds more open reachable frontier cells
-  // than the smallest cluster. Three clusters' worth (the old margin) left a
-  // door's small cluster unheeded while the area behind it showed frontier
-  // only above the walls, out of a ground robot's reach: TARE on the maze,
-  // seed 3, declared done at coverage 0.894 with three rooms never entered
-  // (0.984 with this margin, the same seed and binary otherwise).
-  subspaces_.update_from_frontiers(open_clusters, trav_, static_cast<size_t>(config_.frontier_cluster_min_cells));
+  // than the smallest cluster: a larger margin leaves a door's small cluster
+  // unheeded while the area behind it shows frontier only above the walls,
+  // out of a ground robot's reach.
+  subspaces_.update_from_frontiers(c.open_clusters, trav_, static_cast<size_t>(config_.frontier_cluster_min_cells));
   const std::vector<size_t> exploring = subspaces_.exploring();
-  result.exploring_subspaces = exploring.size();
-  // Global tour over the exploring subspaces, priced on the roadmap.
-  std::optional<size_t> global_goal;
+  report.exploring_subspaces = exploring.size();
   if (!exploring.empty()) {
-    const int robot_node = roadmap_.nearest(base);
+    const int robot_node = roadmap_.nearest(c.base_W);
     std::vector<int> node(exploring.size());
     std::vector<Eigen::Vector3d> goal_W(exploring.size());
     for (size_t i = 0; i < exploring.size(); ++i) {
@@ -356,27 +301,28 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
       for (int j = 0; j < p.n; ++j) {
         if (i == j) continue;
         const int ni = i == 0 ? robot_node : node[i - 1], nj = j == 0 ? robot_node : node[j - 1];
-        const Eigen::Vector3d& a = i == 0 ? base : goal_W[i - 1];
-        const Eigen::Vector3d& b = j == 0 ? base : goal_W[j - 1];
+        const Eigen::Vector3d& a = i == 0 ? c.base_W : goal_W[i - 1];
+        const Eigen::Vector3d& b = j == 0 ? c.base_W : goal_W[j - 1];
         p.at(i, j) = j == 0 ? 0.0 : cost(ni, a, nj, b);  // open tour: returning is free
       }
     const atsp::AtspSolution tour = solver_.solve_path(p, 0);
-    if (tour.order.size() > 1) global_goal = exploring[tour.order[1] - 1];
+    if (tour.order.size() > 1) c.global_goal = exploring[tour.order[1] - 1];
   }
-  result.times.global_ms = ms_since(t0);
+  report.times.global_ms = ms_since(t0);
+}
 
-  // Local tour, ending toward the global goal if there is one.
-  t0 = Clock::now();
-  const OtoConfig& oto = config_.oto;
-  if (oto.refinement) {
-    const auto t1 = Clock::now();
-    result.refined_clusters =
-        refine_viewpoints(local, map_, robot_field, oto.refine, config_.viewpoints, coverage_.coverage_range_m())
-            .clusters;
-    result.times.refinement_ms = ms_since(t1);
+// The local tour over the horizon's viewpoints, ending toward the global goal
+// if there is one; the strategies refine and rank the viewpoints.
+void ExplorationPlanner::local_tour_stage(const Pose2_5& robot, Cycle& c, CycleReport& report) {
+  const auto t0 = WallClock::now();
+  LocalViewpoints& local = c.local;
+  if (strategies_.refiner) {
+    const auto t1 = WallClock::now();
+    report.refined_clusters =
+        strategies_.refiner->refine(local, map_, *c.field, config_.viewpoints, coverage_.coverage_range_m());
+    report.times.refinement_ms = ms_since(t1);
   }
-  const std::vector<oto::ViewpointCosts> vp_costs =
-      oto.evaluation.any() ? evaluate(local, robot, t_s, result) : std::vector<oto::ViewpointCosts>{};
+  const Ranking ranking = strategies_.ranking->rank({local, robot, c.t_s, map_}, report);
   const ViewpointGraph graph(local, trav_);
   std::map<std::pair<size_t, size_t>, double> pair_cache;
   TourCosts costs;
@@ -396,137 +342,137 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
     }
     return it->second;
   };
-  if (global_goal) {
-    const Eigen::Vector3d g = trav_.base_W(*subspaces_.goal(*global_goal));
+  if (c.global_goal) {
+    const Eigen::Vector3d g = trav_.base_W(*subspaces_.goal(*c.global_goal));
     costs.to_exit = [&, g](int i) { return (local.viewpoints[i].base_W - g).norm(); };
   }
-  // U = G exp(-c_total), G the (refined) gain. With OTO's parts off,
-  // rank_scale is 1 and there are no costs: exactly TARE's raw gain.
-  const UtilityFn utility = [&](int v, double marginal) {
-    const double cost = vp_costs.empty() ? 0.0 : total_cost(oto.evaluation, vp_costs[v]);
-    return marginal * local.viewpoints[v].rank_scale * std::exp(-cost);
-  };
-  if (!vp_costs.empty()) {
-    // The tour starts where U is best.
-    costs.from_robot = [&](int v) {
-      return local.viewpoints[v].path_distance_m + first_leg_extra_m(oto.evaluation, vp_costs[v]);
-    };
-  }
-  const auto tour = select_local_tour(local, config_.selection, utility, costs, local_solver_, rng_);
-  result.times.selection_ms = ms_since(t0);
+  if (ranking.from_robot) costs.from_robot = ranking.from_robot;
+  c.tour = select_local_tour(local, config_.selection, ranking.utility, costs, local_solver_, rng_);
+  report.times.selection_ms = ms_since(t0);
+}
 
-  t0 = Clock::now();
-  // A global route, once taken, is kept until its goal is reached (or 90 s
-  // pass, or it stops being worth it): small local gains found on the way
-  // would otherwise pull the robot back and forth between the two modes.
-  if (global_commit_) {
-    const auto g = subspaces_.goal(*global_commit_);
-    const bool still_exploring = g && subspaces_.state(*global_commit_) == SubspaceState::kExploring;
-    const bool reached =
-        still_exploring && (trav_.base_W(*g) - base).norm() <= config_.subspaces.reached_radius_m;
-    // Arrived and the cell is still exploring: what is left there cannot be
-    // resolved from the ground (sending the robot back would loop). Its open
-    // frontiers count as looked at, although not all were in line of sight.
-    if (reached) {
-      subspaces_.accept_as_covered(*global_commit_, base);
-      for (const perception::FrontierCluster& f : open_clusters)
-        if (subspaces_.cell_of(f.lowest_W) == global_commit_) inspection_.close(f.cells.begin(), f.cells.end());
-    }
-    const bool valid = still_exploring && !reached && !subspaces_.unreachable(*global_commit_) &&
-                       t_s - global_commit_time_s_ < 90.0;
-    if (!valid) global_commit_.reset();
+// A global route, once taken, is kept until its goal is reached (or 90 s
+// pass, or it stops being worth it): small local gains found on the way
+// would otherwise pull the robot back and forth between the two modes.
+void ExplorationPlanner::check_global_commitment(const Cycle& c) {
+  if (!global_commit_) return;
+  const auto g = subspaces_.goal(*global_commit_);
+  const bool still_exploring = g && subspaces_.state(*global_commit_) == SubspaceState::kExploring;
+  const bool reached = still_exploring && (trav_.base_W(*g) - c.base_W).norm() <= config_.subspaces.reached_radius_m;
+  // Arrived and the cell is still exploring: what is left there cannot be
+  // resolved from the ground (sending the robot back would loop). Its open
+  // frontiers count as looked at, although not all were in line of sight.
+  if (reached) {
+    subspaces_.accept_as_covered(*global_commit_, c.base_W);
+    for (const perception::FrontierCluster& f : c.open_clusters)
+      if (subspaces_.cell_of(f.lowest_W) == global_commit_) inspection_.close(f.cells.begin(), f.cells.end());
   }
+  const bool valid = still_exploring && !reached && !subspaces_.unreachable(*global_commit_) &&
+                     c.t_s - global_commit_time_s_ < 90.0;
+  if (!valid) global_commit_.reset();
+}
+
+void ExplorationPlanner::goal_stage(Cycle& c, CycleReport& report) {
+  const auto t0 = WallClock::now();
+  check_global_commitment(c);
   // The global tour was ordered before the commitment was checked: its next
   // subspace may be the one just accepted as covered (no goal any more).
-  if (global_goal &&
-      !(subspaces_.goal(*global_goal) && subspaces_.state(*global_goal) == SubspaceState::kExploring))
-    global_goal.reset();
+  if (c.global_goal &&
+      !(subspaces_.goal(*c.global_goal) && subspaces_.state(*c.global_goal) == SubspaceState::kExploring))
+    c.global_goal.reset();
   // The first viewpoint committed to is kept until reached (see
   // ViewpointCommitment); on arrival what it promised is given up.
   std::optional<size_t> committed;
   if (const std::optional<size_t> goal = commitment_.goal();
-      goal && !commitment_.lapsed(t_s) && robot_field.distance_m(*goal)) {
-    if (commitment_.reached_along(trav_.base_W(*goal), track_W)) {
-      for (size_t c : commitment_.arrive(local)) coverage_.give_up(c);
+      goal && !commitment_.lapsed(c.t_s) && c.field->distance_m(*goal)) {
+    if (commitment_.reached_along(trav_.base_W(*goal), c.track_W)) {
+      for (size_t cell : commitment_.arrive(c.local)) coverage_.give_up(cell);
     } else {
       committed = goal;
     }
   }
-  const bool tour_found = tour && !tour->viewpoints.empty();
+  const bool tour_found = c.tour && !c.tour->viewpoints.empty();
   const bool local_worth =
-      committed || (tour_found && (!global_commit_ || tour->covered_gain >= 3.0 * config_.selection.min_gain));
+      committed || (tour_found && (!global_commit_ || c.tour->covered_gain >= 3.0 * config_.selection.min_gain));
   if (local_worth) {
-    global_commit_.reset();
-    if (tour_found) {
-      result.selected_viewpoints = tour->viewpoints.size();
-      result.tour_gain = tour->covered_gain;
-    }
-    std::vector<size_t> stops{start_cell};
-    if (committed) stops.push_back(*committed);
-    for (size_t k = 0; tour_found && k < tour->viewpoints.size() && stops.size() < 4; ++k) {
-      const Viewpoint& v = local.viewpoints[tour->viewpoints[k]];
-      if (!committed || (v.base_W - trav_.base_W(*committed)).norm() > 1.0) stops.push_back(v.floor_cell);
-    }
-    if (!committed) commitment_.commit(local, tour->viewpoints[0], t_s);
-    // Legs are smoothed one by one: string pulling across a stop would cut
-    // the viewpoint itself out of the path.
-    if (const auto first = robot_field.path_to(stops[1])) {
-      result.path = smooth(first->cells);
-      for (size_t k = 2; k < stops.size(); ++k) {
-        const auto leg = search_.astar(stops[k - 1], stops[k], 100'000);
-        if (!leg) break;
-        const Path more = smooth(leg->cells);
-        result.path.waypoints_W.insert(result.path.waypoints_W.end(), more.waypoints_W.begin() + 1,
-                                       more.waypoints_W.end());
-      }
-    }
-    result.mode = "local";
+    drive_local(c, committed, report);
   } else {
-    commitment_.reset();
-    // Nothing (worth it) to see here: drive to the global goal, skipping unreachable ones.
-    if (global_commit_) {
-      global_goal = global_commit_;
-    } else if (global_goal) {
-      global_commit_ = global_goal;
-      global_commit_time_s_ = t_s;
-    }
-    bool routed = false;
-    for (int attempt = 0; attempt < 3 && global_goal && !routed; ++attempt) {
-      const size_t goal = *subspaces_.refresh_goal(*global_goal, trav_);
-      if (const auto path = path_through({start_cell, goal})) {
-        result.path = *path;
-        routed = true;
-      } else {
-        subspaces_.mark_unreachable(*global_goal);
-        global_goal.reset();
-        const auto left = subspaces_.exploring();
-        if (!left.empty()) global_goal = left.front();
-        global_commit_ = global_goal;
-        global_commit_time_s_ = t_s;
-      }
-    }
-    if (routed) {
-      result.mode = "global";
-    } else if (!subspaces_.exploring().empty()) {
-      // Goals found unreachable this cycle are marked; try the rest next cycle.
-      result.mode = "global_retry";
-    } else {
-      // Nothing left that the robot can get to. Subspaces whose goals no
-      // path reaches (the top of a car the map holds as floor: garage oto
-      // seed 6, a goal 0.9 m above the top deck) do not keep it going: TARE
-      // leaves exploring cells its keypose graph cannot reach out of the
-      // global tour and ends (returns home) once no reachable one is left.
-      // How many there were is reported.
-      result.unreachable_subspaces = subspaces_.num_unreachable();
-      result.status = PlanStatus::kDone;
-      result.mode = "done";
+    drive_global(c, report);
+  }
+  report.times.paths_ms = ms_since(t0);
+}
+
+// Through the committed viewpoint (if any) and the tour's first ones.
+void ExplorationPlanner::drive_local(Cycle& c, std::optional<size_t> committed, CycleReport& report) {
+  global_commit_.reset();
+  const bool tour_found = c.tour && !c.tour->viewpoints.empty();
+  if (tour_found) {
+    report.selected_viewpoints = c.tour->viewpoints.size();
+    report.tour_gain = c.tour->covered_gain;
+  }
+  std::vector<size_t> stops{c.start_cell};
+  if (committed) stops.push_back(*committed);
+  for (size_t k = 0; tour_found && k < c.tour->viewpoints.size() && stops.size() < 4; ++k) {
+    const Viewpoint& v = c.local.viewpoints[c.tour->viewpoints[k]];
+    if (!committed || (v.base_W - trav_.base_W(*committed)).norm() > 1.0) stops.push_back(v.floor_cell);
+  }
+  if (!committed) commitment_.commit(c.local, c.tour->viewpoints[0], c.t_s);
+  // Legs are smoothed one by one: string pulling across a stop would cut
+  // the viewpoint itself out of the path.
+  if (const auto first = c.field->path_to(stops[1])) {
+    report.path = smooth(first->cells);
+    for (size_t k = 2; k < stops.size(); ++k) {
+      const auto leg = search_.astar(stops[k - 1], stops[k], 100'000);
+      if (!leg) break;
+      const Path more = smooth(leg->cells);
+      report.path.waypoints_W.insert(report.path.waypoints_W.end(), more.waypoints_W.begin() + 1,
+                                     more.waypoints_W.end());
     }
   }
-  result.times.paths_ms = ms_since(t0);
-  result.times.total_ms = ms_since(t_start);
-  result.searches = search_.searches() - searches0;
-  result.search_expansions = search_.expansions() - expansions0;
-  return result.to_result();
+  report.mode = "local";
+}
+
+// Nothing (worth it) to see here: drive to the global goal, skipping
+// unreachable ones; done when no exploring subspace can be reached.
+void ExplorationPlanner::drive_global(Cycle& c, CycleReport& report) {
+  commitment_.reset();
+  std::optional<size_t>& global_goal = c.global_goal;
+  if (global_commit_) {
+    global_goal = global_commit_;
+  } else if (global_goal) {
+    global_commit_ = global_goal;
+    global_commit_time_s_ = c.t_s;
+  }
+  bool routed = false;
+  for (int attempt = 0; attempt < 3 && global_goal && !routed; ++attempt) {
+    const size_t goal = *subspaces_.refresh_goal(*global_goal, trav_);
+    if (const auto path = path_through({c.start_cell, goal})) {
+      report.path = *path;
+      routed = true;
+    } else {
+      subspaces_.mark_unreachable(*global_goal);
+      global_goal.reset();
+      const auto left = subspaces_.exploring();
+      if (!left.empty()) global_goal = left.front();
+      global_commit_ = global_goal;
+      global_commit_time_s_ = c.t_s;
+    }
+  }
+  if (routed) {
+    report.mode = "global";
+  } else if (!subspaces_.exploring().empty()) {
+    // Goals found unreachable this cycle are marked; try the rest next cycle.
+    report.mode = "global_retry";
+  } else {
+    // Nothing left that the robot can get to. Subspaces whose goals no path
+    // reaches (the top of a car the map holds as floor) do not keep it
+    // going: TARE leaves exploring cells its keypose graph cannot reach out
+    // of the global tour and ends once no reachable one is left. How many
+    // there were is reported.
+    report.unreachable_subspaces = subspaces_.num_unreachable();
+    report.status = PlanStatus::kDone;
+    report.mode = "done";
+  }
 }
 
 }  // namespace oto::planners::tare

@@ -20,13 +20,11 @@
 #include "oto/perception/occupancy_map.hpp"
 #include "oto/perception/roadmap.hpp"
 #include "oto/perception/traversability.hpp"
-#include "oto/planners/oto/enclosed_region.hpp"
-#include "oto/planners/oto/frontier_tracker.hpp"
-#include "oto/planners/oto/viewpoint_evaluation.hpp"
-#include "oto/planners/oto/viewpoint_refinement.hpp"
+#include "oto/planners/oto/oto_config.hpp"
 #include "oto/planners/planner.hpp"
 #include "oto/planners/tare/cycle_report.hpp"
 #include "oto/planners/tare/frontier_inspection.hpp"
+#include "oto/planners/tare/strategies.hpp"
 #include "oto/planners/tare/subspaces.hpp"
 #include "oto/planners/tare/surface_coverage.hpp"
 #include "oto/planners/tare/viewpoint_commitment.hpp"
@@ -34,22 +32,6 @@
 #include "oto/planners/tare/viewpoints.hpp"
 
 namespace oto::planners::tare {
-
-// OTO's contributions on top of TARE (paper §III); all off is TARE.
-struct OtoConfig {
-  bool selective_frontiers = false;  // §III-A: frontiers updated from the changed cells only
-  oto::EvaluationConfig evaluation;       // §III-B: c_r (enclosed sub-regions), c_l, c_d
-  oto::EnclosedRegionDetector::Config enclosed;  // Algorithm 1 (used when evaluation.enclosed_cost)
-  // Algorithm 1 is re-run once the robot is this far from where it last ran
-  // (or after enclosed_redetect_s): the walls around a robot standing still
-  // do not change, and each run costs milliseconds.
-  double enclosed_redetect_m = 1.0;
-  double enclosed_redetect_s = 5.0;
-  bool refinement = false;           // §III-C: Algorithm 2
-  oto::RefinementConfig refine;
-  bool any() const { return selective_frontiers || evaluation.any() || refinement; }
-  void validate() const;
-};
 
 struct ExplorationConfig {
   perception::OccupancyMap::Config map;
@@ -73,7 +55,9 @@ struct ExplorationConfig {
   // meet tours it orders differently: 4 of 60 garage trials took another
   // route in session 18's bench). -1: the solver's default.
   int global_tour_kicks = 200;
-  OtoConfig oto;
+  // OTO's parts: read by planners::oto::make_planner, which builds the
+  // planner with them as strategies (all off: TARE).
+  oto::OtoConfig oto;
   // Also run TARE's full window detector each cycle, only to time it (and,
   // with selective updating, to count disagreements): it steers nothing.
   bool measure_full_frontier = false;
@@ -83,7 +67,9 @@ struct ExplorationConfig {
 
 class ExplorationPlanner : public Planner {
  public:
-  ExplorationPlanner(const ExplorationConfig& config, const Pose2_5& start);
+  // TARE with the given strategies (default: TARE's own). A config that
+  // switches on OTO's parts needs planners::oto::make_planner.
+  ExplorationPlanner(const ExplorationConfig& config, const Pose2_5& start, Strategies strategies = {});
 
   void add_scan(const Scan& scan) override;
   PlanResult plan(const Pose2_5& robot, double t_s) override;
@@ -96,10 +82,31 @@ class ExplorationPlanner : public Planner {
   const FrontierInspection& inspection() const { return inspection_; }
 
  private:
+  // What one cycle's stages hand on to the next.
+  struct Cycle {
+    Eigen::Vector3d base_W, eye_W;
+    double t_s = 0.0;
+    std::vector<Eigen::Vector3d> track_W;  // where the robot went since the last plan, and where it is
+    std::vector<perception::FrontierCluster> open_clusters;
+    size_t start_cell = 0;  // where the robot's paths start
+    std::optional<perception::DistanceField> field;  // from start_cell
+    LocalViewpoints local;
+    std::optional<size_t> global_goal;  // the global tour's next subspace
+    std::optional<LocalTour> tour;
+  };
+  bool run_cycle(const Pose2_5& robot, Cycle& c, CycleReport& report);
+  void frontier_stage(Cycle& c, CycleReport& report);
+  // False when the cycle ends here (no floor under the robot, or a way out of a pocket).
+  bool ground_stage(Cycle& c, CycleReport& report);
+  void viewpoint_stage(Cycle& c, CycleReport& report);
+  void global_stage(Cycle& c, CycleReport& report);
+  void local_tour_stage(const Pose2_5& robot, Cycle& c, CycleReport& report);
+  void goal_stage(Cycle& c, CycleReport& report);
+  void check_global_commitment(const Cycle& c);
+  void drive_local(Cycle& c, std::optional<size_t> committed, CycleReport& report);
+  void drive_global(Cycle& c, CycleReport& report);
+
   void update_frontiers(const Eigen::Vector3d& robot_W, CycleReport& result);
-  // OTO's evaluation: per-viewpoint costs (c_r from the enclosed boxes).
-  std::vector<oto::ViewpointCosts> evaluate(const LocalViewpoints& local, const Pose2_5& robot, double t_s,
-                                       CycleReport& result);
   std::optional<Path> path_through(const std::vector<size_t>& floor_cells);
   // The robot's floor component shrank to a pocket (the map refined the
   // obstacles it drove between: cars of a parking bay): a way out to the
@@ -108,6 +115,7 @@ class ExplorationPlanner : public Planner {
   Path smooth(const std::vector<size_t>& cells) const;
 
   ExplorationConfig config_;
+  Strategies strategies_;
   perception::OccupancyMap map_;
   perception::TraversabilityMap trav_;
   perception::TraversabilityMap escape_trav_;  // trav_ with the safety margin cut to kEscapeMargin_m
@@ -126,13 +134,6 @@ class ExplorationPlanner : public Planner {
   std::unordered_map<size_t, int> seen_from_robot_;  // target cell -> cycles seen from the robot
   std::vector<size_t> frontiers_;  // sorted grid indices
   FrontierInspection inspection_;  // frontiers looked at from close by no longer keep subspaces open
-  oto::FrontierTracker tracker_;                // selective updating
-  std::vector<size_t> changed_since_plan_;            // map changes the tracker has not seen
-  std::vector<size_t> occupancy_changed_since_plan_;  // ... of them, those into or out of occupied
-  oto::EnclosedRegionDetector enclosed_detector_;
-  oto::EnclosedRegionMemory enclosed_regions_;
-  std::optional<Eigen::Vector3d> last_detection_W_;
-  double last_detection_s_ = 0.0;
   ViewpointCommitment commitment_;  // the local tour's first viewpoint being driven to
   std::vector<Eigen::Vector3d> track_since_plan_W_;  // base positions at the scans since the last plan
   std::optional<size_t> global_commit_;  // subspace being driven to in global mode

@@ -1,0 +1,26 @@
+#pragma once
+// OTO's contributions on top of TARE (paper §III), each switchable for
+// ablations; all off is TARE.
+
+#include "oto/planners/oto/enclosed_region.hpp"
+#include "oto/planners/oto/viewpoint_evaluation.hpp"
+#include "oto/planners/oto/viewpoint_refinement.hpp"
+
+namespace oto::planners::oto {
+
+struct OtoConfig {
+  bool selective_frontiers = false;  // §III-A: frontiers updated from the changed cells only
+  EvaluationConfig evaluation;       // §III-B: c_r (enclosed sub-regions), c_l, c_d
+  EnclosedRegionDetector::Config enclosed;  // Algorithm 1 (used when evaluation.enclosed_cost)
+  // Algorithm 1 is re-run once the robot is this far from where it last ran
+  // (or after enclosed_redetect_s): the walls around a robot standing still
+  // do not change, and each run costs milliseconds.
+  double enclosed_redetect_m = 1.0;
+  double enclosed_redetect_s = 5.0;
+  bool refinement = false;  // §III-C: Algorithm 2
+  RefinementConfig refine;
+  bool any() const { return selective_frontiers || evaluation.any() || refinement; }
+  void validate() const;  // throws std::invalid_argument("field: reason")
+};
+
+}  // namespace oto::planners::oto
