@@ -173,8 +173,8 @@ bool TraversabilityMap::supported(size_t cell) const {
   // every 8-neighbour has floor at the same height or a step up or down
   // (the nearest to the cell's height counts). And the floor round it spans
   // at most one step: a stray hit at a box's corner, one cell up, is floor
-  // between the ground and the box top, a step below and above it, and made
-  // a staircase onto a 0.64 m crate (TARE on the maze, seed 2, t = 637 s).
+  // between the ground and the box top, a step below and above it, and
+  // would make a staircase onto a crate.
   // A ramp of up to 26° rises less than a cell over the 3 x 3 cells.
   const auto l = map_.grid().local(cell);
   const auto& g = map_.grid();

@@ -254,8 +254,7 @@ void GbpPlanner::refresh_frontiers() {
   std::vector<int> kept;
   // Hysteresis: a frontier joins at frontier_gain_m3_ but stays until it
   // has nothing left to see. Dropping it once a passing scan had seen part
-  // of it lost the space behind and ended indoor seeds 3-4 `done` at
-  // coverage 0.29-0.30.
+  // of it would lose the space behind it, and end the run early.
   for (int f : frontiers_) {
     if (gain_at(global_.vertex(f).cell) > config_.zero_gain_m3) kept.push_back(f);
   }
@@ -337,8 +336,8 @@ std::optional<Path> GbpPlanner::reconnect(int robot_vertex, PlanResult& result) 
     const auto route = goal ? search_.astar(robot.cell, *goal, map_.grid().size()) : std::nullopt;
     // Unreachable, or the nearest floor to it is where the robot stands: a
     // frontier the robot cannot get closer to is done (as one it stands on).
-    // Routing to it anyway was a path that ends under the robot, every cycle
-    // (indoor seed 8, stuck).
+    // Routing to it anyway would be a path that ends under the robot, every
+    // cycle.
     if (!route || (trav_.base_W(route->cells.back()) - robot.base_W).norm() < kFrontierReached_m) {
       std::erase(frontiers_, f);
       continue;

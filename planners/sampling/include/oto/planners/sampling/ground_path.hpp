@@ -24,8 +24,8 @@ Path drive_path(const perception::TraversabilityMap& trav, const std::vector<Eig
 // clearance the path keeps up to there, then the rest of path. Planners
 // start paths at graph vertices (cell centres, up to a cell or more from the
 // robot) and the vehicle, steering from where it is, would otherwise drive a
-// leg nobody checked toward a later waypoint (GBP's contact with a crate on
-// the maze, seed 2). Unchanged if no point is reachable.
+// leg nobody checked toward a later waypoint (into an obstacle). Unchanged
+// if no point is reachable.
 Path start_at_robot(const perception::TraversabilityMap& trav, const Eigen::Vector3d& robot_W, const Path& path,
                     double max_join_m = 3.0);
 

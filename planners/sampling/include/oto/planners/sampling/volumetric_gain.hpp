@@ -62,9 +62,8 @@ class VolumetricGain {
   // counting in every query. The model's rays start at the centre of the
   // sensor's cell, up to half a cell from the real sensor, and slip past
   // the cells of a surface the real rays hit, so they reach unknown cells
-  // behind it that no scan from there maps (GBP on the garage, seed 1: a
-  // vertex beside the robot kept 2 m³ of such gain for 4000 s, in `local`
-  // mode all along; from the real eye the same spot saw almost none).
+  // behind it that no scan from there maps: a vertex beside the robot could
+  // keep such gain for good, holding the planner in local mode.
   void note_view(const Eigen::Vector3d& eye_W, int views);
   size_t given_up_cells() const { return given_up_; }
 

@@ -48,12 +48,10 @@ struct ExplorationConfig {
   int frontier_cluster_min_cells = 8;
   int local_tour_kicks = 150;         // ATSP effort per local tour (10 tours per cycle)
   // ATSP effort for the global tour over exploring subspaces (n ~ 30-70 in
-  // the garage), of which only the first goal steers the robot. On the 8960
-  // global problems with n > 12 of garage runs (oto and tare, seed 1), 200
-  // kicks found tours as cheap as the solver's default 500 + 20 n, with the
-  // same first goal, in every one, at a sixth of the time (other seeds do
-  // meet tours it orders differently: 4 of 60 garage trials took another
-  // route in session 18's bench). -1: the solver's default.
+  // the garage), of which only the first goal steers the robot: 200 kicks
+  // give tours as cheap as the solver's default 500 + 20 n on such problems,
+  // with the same first goal, at a sixth of the time (not always: a few
+  // tours are ordered otherwise). -1: the solver's default.
   int global_tour_kicks = 200;
   // OTO's parts: read by planners::oto::make_planner, which builds the
   // planner with them as strategies (all off: TARE).

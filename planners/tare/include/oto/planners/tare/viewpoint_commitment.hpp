@@ -12,9 +12,8 @@
 // deliver are given up, so the next cover does not send the robot back:
 // those it lists on arrival and those it listed when chosen. Targets seen
 // across a deck's edge can drop out of its list on the way and come back
-// once the robot has turned away; giving up only the current list let the
-// garage robot (oto, seed 7) shuttle between them and a global goal for
-// 2400 s.
+// once the robot has turned away; giving up only the current list would let
+// the robot shuttle between them and a global goal.
 
 #include <cstddef>
 #include <optional>

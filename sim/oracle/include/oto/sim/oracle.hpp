@@ -79,8 +79,8 @@ class KnownMapOracle {
     // world-wide share alone lets the greedy order leave a region thin: on
     // the garage the route saw its top deck to 0.455 where every planner
     // covers every deck to >= 0.98. 0.80 is at the planners' own worst rooms
-    // (indoor, oto and tare seeds 1-5: 0.79-0.87), so the oracle is asked
-    // for no less than they deliver, and not for more (0 = off).
+    // (0.79-0.87 on the indoor world), so the oracle is asked for no less
+    // than they deliver, and not for more (0 = off).
     double driven_region_coverage_target = 0.80;
     double replay_spacing_m = 0.4;
     // Viewpoints only on nodes at least this far inside the reachable
