@@ -24,6 +24,15 @@ target_compile_options(oto_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=
 if(OTO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen/src/Core/util/Memory.h turns off EIGEN_GLIBC_MALLOC_ALREADY_ALIGNED
+  # when __SANITIZE_ADDRESS__ is defined, so our ASan objects would allocate and
+  # free Eigen memory with its handmade allocator (pointer stashed before the
+  # block) while Debian's PCL, built without ASan, uses plain malloc/free: Eigen
+  # objects crossing the PCL boundary (e.g. ~RandomSampleConsensus) then free
+  # the wrong pointer. Pin the Release (and PCL) choice for the whole build;
+  # glibc and ASan's malloc both return 16-byte aligned blocks on x86-64
+  # (EIGEN_DEFAULT_ALIGN_BYTES is 16: no -mavx here).
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

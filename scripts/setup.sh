@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the project needs (non-interactive,
 # idempotent) and builds Release into build/.
-#   scripts/setup.sh [--build-dir DIR] [--sanitize] [--no-build]
+#   scripts/setup.sh [--build-dir DIR] [--sanitize] [--target TARGET] [--no-build]
+# --target builds that CMake target only (e.g. oto_gtest_programs) instead of all.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 BUILD_DIR=build
 SANITIZE=OFF
 DO_BUILD=1
+TARGET_ARGS=()
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --build-dir) BUILD_DIR="$2"; shift 2 ;;
     --sanitize) SANITIZE=ON; shift ;;
+    --target) TARGET_ARGS=(--target "$2"); shift 2 ;;
     --no-build) DO_BUILD=0; shift ;;
     *) echo "setup.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
@@ -44,5 +47,5 @@ if [[ $DO_BUILD -eq 1 ]]; then
   mkdir -p "$BUILD_DIR"
   cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE="$BUILD_TYPE" -DOTO_SANITIZE="$SANITIZE" > "$BUILD_DIR/configure.log" 2>&1 \
     || { cat "$BUILD_DIR/configure.log"; exit 1; }
-  cmake --build "$BUILD_DIR" -j"$(nproc)"
+  cmake --build "$BUILD_DIR" -j"$(nproc)" "${TARGET_ARGS[@]}"
 fi

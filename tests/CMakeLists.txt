@@ -1,13 +1,17 @@
 include(GoogleTest)
 
 # One executable per area keeps rebuilds small; all run under ctest.
+# Labels: unit (planner and simulator gtest programs), scenario (closed loop
+# on mini, gtest), cli (the real programs through tests/cli/*.sh). The target
+# oto_gtest_programs builds every gtest program but not the apps the cli tests
+# need (scripts/test.sh --sanitize --unit: ctest -L 'unit|scenario').
 function(oto_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE oto_sim oto_robot_stack oto_route GTest::gtest_main oto_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/sim)
   target_compile_definitions(${name} PRIVATE
     OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OTO_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
 # Planner tests link the planner library only: no simulator code, no Embree.
@@ -15,7 +19,7 @@ function(oto_planner_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE oto_planners GTest::gtest_main oto_warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/planner)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endfunction()
 
 oto_planner_test(test_map_frontier planner/test_map_frontier.cpp)
@@ -61,7 +65,7 @@ oto_test(test_mesh sim/test_mesh.cpp)
 
 add_executable(test_render sim/test_render.cpp)
 target_link_libraries(test_render PRIVATE oto_render PNG::PNG GTest::gtest_main oto_warnings)
-gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 oto_test(test_worlds sim/test_worlds.cpp)
 add_test(NAME cli_worldgen COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/worldgen.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 include(${CMAKE_CURRENT_SOURCE_DIR}/planner/tsp.cmake)
@@ -74,14 +78,14 @@ target_link_libraries(test_planner_config PRIVATE oto_app_config)
 add_executable(test_explore_mini scenario/test_explore_mini.cpp)
 target_link_libraries(test_explore_mini PRIVATE oto_app_config oto_sim oto_planners GTest::gtest_main oto_warnings)
 target_compile_definitions(test_explore_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_explore_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+gtest_discover_tests(test_explore_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS scenario)
 
 # Selective frontier updating against the full detector.
 oto_planner_test(test_frontier_tracker planner/test_frontier_tracker.cpp)
 add_executable(test_frontier_replay scenario/test_frontier_replay.cpp)
 target_link_libraries(test_frontier_replay PRIVATE oto_app_config oto_sim oto_planners GTest::gtest_main oto_warnings)
 target_compile_definitions(test_frontier_replay PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_frontier_replay DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+gtest_discover_tests(test_frontier_replay DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS scenario)
 
 # The benchmark harness (oto_bench): bad arguments, baseline/check/report on
 # a synthetic bench folder, and real mini-world benches (whole, sharded,
@@ -98,21 +102,30 @@ target_link_libraries(test_oracle PRIVATE oto_oracle)
 add_executable(test_oracle_mini scenario/test_oracle_mini.cpp)
 target_link_libraries(test_oracle_mini PRIVATE oto_oracle oto_robot_stack oto_sim oto_planners GTest::gtest_main oto_warnings)
 target_compile_definitions(test_oracle_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_oracle_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+gtest_discover_tests(test_oracle_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS scenario)
 
 # The baselines NBVP and GBP in closed loop on mini.
 add_executable(test_baselines_mini scenario/test_baselines_mini.cpp)
 target_link_libraries(test_baselines_mini PRIVATE oto_app_config oto_sim oto_planners GTest::gtest_main oto_warnings)
 target_compile_definitions(test_baselines_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_baselines_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+gtest_discover_tests(test_baselines_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS scenario)
 
 # The robot's software between planner and body (apps::RobotStack, nav).
 add_executable(test_robot_stack nav/test_robot_stack.cpp)
 target_link_libraries(test_robot_stack PRIVATE oto_robot_stack GTest::gtest_main oto_warnings)
-gtest_discover_tests(test_robot_stack DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_robot_stack DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # Methods through the registry (the example planner on mini).
 add_executable(test_methods_mini scenario/test_methods_mini.cpp)
 target_link_libraries(test_methods_mini PRIVATE oto_app_config GTest::gtest_main oto_warnings)
 target_compile_definitions(test_methods_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_methods_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+gtest_discover_tests(test_methods_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS scenario)
+
+set_tests_properties(cli_bad_input cli_determinism cli_worldgen cli_bench_args cli_bench_check cli_bench
+  PROPERTIES LABELS cli)
+
+# Every gtest program in this folder (test_*), without the apps or benchmarks.
+get_directory_property(oto_dir_targets BUILDSYSTEM_TARGETS)
+list(FILTER oto_dir_targets INCLUDE REGEX "^test_")
+add_custom_target(oto_gtest_programs)
+add_dependencies(oto_gtest_programs ${oto_dir_targets})

@@ -3,7 +3,7 @@ add_executable(test_atsp ${CMAKE_CURRENT_SOURCE_DIR}/planner/test_atsp.cpp)
 target_link_libraries(test_atsp PRIVATE oto_atsp GTest::gtest_main oto_warnings)
 target_include_directories(test_atsp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/planner)
 target_compile_definitions(test_atsp PRIVATE OTO_TSPLIB_DIR="${PROJECT_SOURCE_DIR}/tests/data/tsplib")
-gtest_discover_tests(test_atsp DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(test_atsp DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 if(OTO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
