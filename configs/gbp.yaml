@@ -3,7 +3,7 @@
 # on a ground vehicle. These are the defaults written out. [gbp]: the
 # authors' released ground-robot settings (github.com/ntnu-arl/gbplanner_ros,
 # gbplanner/config/smb/gbplanner_config.yaml); [ours]: our choice, why in
-# planner/include/oto/planner/gbp.hpp. Map, traversability and the sensor are
+# planners/gbp/include/oto/planners/gbp/gbp.hpp. Map, traversability and the sensor are
 # shared with the TARE planner and the run, as for every method.
 planner:
   gbp:

@@ -3,7 +3,7 @@
 # vehicle (RRT nodes on walkable ground). These are the defaults written out.
 # [nbvp]: the authors' released configuration (github.com/ethz-asl/nbvplanner,
 # interface_nbvp_rotors/resource/exploration.yaml); [ours]: our choice, why in
-# planner/include/oto/planner/nbvp.hpp. Map, traversability and the sensor
+# planners/nbvp/include/oto/planners/nbvp/nbvp.hpp. Map, traversability and the sensor
 # (vertical FoV, height, min range) are shared with the TARE planner and the
 # run, as for every method.
 planner:

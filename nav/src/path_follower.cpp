@@ -7,15 +7,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "oto/core/angles.hpp"
+
 namespace oto::nav {
 
 namespace {
-
-double wrap_angle(double a) {
-  while (a > std::numbers::pi) a -= 2.0 * std::numbers::pi;
-  while (a < -std::numbers::pi) a += 2.0 * std::numbers::pi;
-  return a;
-}
 
 Eigen::Vector2d xy(const Eigen::Vector3d& p) { return p.head<2>(); }
 

@@ -4,19 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "oto/core/angles.hpp"
 #include "oto/sim/errors.hpp"
 
 namespace oto::sim {
-
-namespace {
-
-double wrap_angle(double a) {
-  while (a > std::numbers::pi) a -= 2.0 * std::numbers::pi;
-  while (a < -std::numbers::pi) a += 2.0 * std::numbers::pi;
-  return a;
-}
-
-}  // namespace
 
 void VehicleConfig::validate() const {
   if (!(max_speed_mps > 0.0 && max_speed_mps <= 50.0))
