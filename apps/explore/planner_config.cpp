@@ -250,11 +250,14 @@ planners::oto::OtoConfig oto_all_on() {
 
 void apply_planner_sections(const std::vector<std::filesystem::path>& files, planners::tare::ExplorationConfig& c,
                             bool allow_oto) {
+  bool window_set = false, cell_set = false;
   for (const auto& file : files) {
     const Section root(sim::yaml::load_file(file), file.string(), "");
     if (!root.has("planner")) continue;
     const Section planner = root.section("planner");
     read_section(planner, c);
+    window_set = window_set || planner.has("frontier_window_m");
+    cell_set = cell_set || (planner.has("subspaces") && planner.section("subspaces").has("cell_size_m"));
     // TARE is the baseline as published: a file cannot switch OTO's parts on under it.
     if (!allow_oto && c.oto.any()) {
       const Section oto = planner.section("oto");
@@ -262,6 +265,10 @@ void apply_planner_sections(const std::vector<std::filesystem::path>& files, pla
         if (oto.has(key) && oto.boolean(key)) oto.fail(key, "OTO's contributions can only be switched on with --method oto");
     }
   }
+  // Derived from the horizon unless a file sets them (TARE: the rolling
+  // frontier grid spans twice the horizon, a subspace a fifth of it).
+  if (!window_set) c.frontier_window_m = 2.0 * c.viewpoints.horizon_size_m;
+  if (!cell_set) c.subspaces.cell_size_m = c.viewpoints.horizon_size_m / 5.0;
 }
 
 planners::tare::ExplorationConfig load_planner_config(const sim::Scenario& scenario,

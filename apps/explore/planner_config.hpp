@@ -21,7 +21,9 @@ planners::tare::ExplorationConfig scene_defaults(bool multi_level);
 // OTO with every contribution on, at the paper's parameters (Table I, §IV).
 planners::oto::OtoConfig oto_all_on();
 
-// Applies the `planner:` sections of the files in order. Throws
+// Applies the `planner:` sections of the files in order; frontier_window_m
+// and subspaces.cell_size_m then follow viewpoints.horizon_size_m (2 x and
+// 1/5 of it) unless a file sets them. Throws
 // sim::InputError naming the file and the key on unknown keys, wrong types
 // and out-of-range values, and when allow_oto is false (method tare) and a
 // file switches on one of OTO's contributions.

@@ -85,6 +85,24 @@ TEST_F(PlannerConfigErrors, NamesTheKey) {
   EXPECT_EQ(error_of("lidar:\n  max_range_m: 10\n"), "");  // other sections are not the planner's
 }
 
+// Derived values follow what they derive from, unless set.
+TEST_F(PlannerConfigErrors, WindowAndSubspaceCellFollowTheHorizon) {
+  planners::tare::ExplorationConfig c = scene_defaults(false);
+  apply_planner_sections({write("planner:\n  viewpoints:\n    horizon_size_m: 40\n")}, c, false);
+  EXPECT_EQ(c.frontier_window_m, 80.0);
+  EXPECT_EQ(c.subspaces.cell_size_m, 8.0);
+  c = scene_defaults(false);
+  apply_planner_sections({write("planner:\n  viewpoints:\n    horizon_size_m: 40\n"),
+                          write("planner:\n  frontier_window_m: 70\n  subspaces:\n    cell_size_m: 5\n")},
+                         c, false);
+  EXPECT_EQ(c.frontier_window_m, 70.0);
+  EXPECT_EQ(c.subspaces.cell_size_m, 5.0);
+  c = scene_defaults(true);
+  apply_planner_sections({}, c, false);
+  EXPECT_EQ(c.frontier_window_m, 96.0);
+  EXPECT_EQ(c.subspaces.cell_size_m, 48.0 / 5.0);
+}
+
 TEST_F(PlannerConfigErrors, OtoSection) {
   EXPECT_EQ(error_of("planner:\n  oto:\n    refinement: false\n", true), "");
   EXPECT_EQ(error_of("planner:\n  oto:\n    w_l: 0\n", true), "planner.oto.w_l");
