@@ -264,73 +264,88 @@ std::string add_oracle_from(const fs::path& from, const std::set<std::string, de
          " (its route and drive do not depend on the seed, only the sensor noise does).\n\n";
 }
 
-}  // namespace
-
-ReportCounts write_report(const fs::path& out, const fs::path& paper_csv, const fs::path& oracle_from) {
-  const auto spec = read_manifest(out);
-  const double factor = spec ? spec->cap_factor : 2.0;
-  const auto keys = find_finished(out);
-
-  // Each world's cap, from its oto trials (the manifest's seeds, else those present).
-  std::map<std::string, std::vector<uint64_t>> oto_seeds;
-  for (const auto& k : keys)
-    if (k.method == kCapMethod) oto_seeds[k.world].push_back(k.seed);
+// The finished trials of a bench folder, sorted into the tables' groups.
+struct Collected {
+  std::optional<BenchSpec> spec;
+  double factor = 2.0;
+  std::set<std::string, decltype(&world_less)> worlds{&world_less};
+  std::map<std::string, std::vector<uint64_t>> oto_seeds;  // per world, its oto trials' seeds
   std::map<std::string, std::optional<WorldCap>> caps;
-  std::set<std::string, decltype(&world_less)> worlds(&world_less);
-  for (const auto& k : keys) worlds.insert(k.world);
-  if (spec)
-    for (const auto& w : spec->worlds) worlds.insert(world_name(w));
-  for (const auto& w : worlds)
-    caps[w] = find_cap({out}, w, spec ? seeds(*spec) : oto_seeds[w], factor);
-
-  ReportCounts counts;
   std::vector<Group> groups;
   std::vector<std::pair<TrialSummary, bool>> rows;  // trial, in the tables
-  std::string left_out;
+  std::string left_out, missing, oracle_note;
+  ReportCounts counts;
+};
+
+Collected collect(const fs::path& out, const fs::path& oracle_from) {
+  Collected c;
+  c.spec = read_manifest(out);
+  c.factor = c.spec ? c.spec->cap_factor : 2.0;
+  const auto keys = find_finished(out);
+  // Each world's cap, from its oto trials (the manifest's seeds, else those present).
+  for (const auto& k : keys)
+    if (k.method == kCapMethod) c.oto_seeds[k.world].push_back(k.seed);
+  for (const auto& k : keys) c.worlds.insert(k.world);
+  if (c.spec)
+    for (const auto& w : c.spec->worlds) c.worlds.insert(world_name(w));
+  for (const auto& w : c.worlds) c.caps[w] = find_cap({out}, w, c.spec ? seeds(*c.spec) : c.oto_seeds[w], c.factor);
+
   for (const auto& k : keys) {
     const TrialSummary s = read_summary(out, k);
-    const auto& cap = caps[k.world];
+    const auto& cap = c.caps[k.world];
     const bool in = k.method == kCapMethod || !cap || within_cap(s, cap->cap_s);
-    rows.emplace_back(s, in);
+    c.rows.emplace_back(s, in);
     if (!in) {
-      ++counts.past_cap;
-      left_out += "- " + trial_name(k) + ": status " + s.status + " at " + fixed(s.sim_time_s, 1) +
-                  " s sim time, not what the cap of " + fixed(cap->cap_s, 1) + " s gives\n";
+      ++c.counts.past_cap;
+      c.left_out += "- " + trial_name(k) + ": status " + s.status + " at " + fixed(s.sim_time_s, 1) +
+                    " s sim time, not what the cap of " + fixed(cap->cap_s, 1) + " s gives\n";
       continue;
     }
-    ++counts.trials;
-    if (groups.empty() || groups.back().world != k.world || groups.back().method != k.method)
-      groups.push_back({k.world, k.method, {}});
-    groups.back().trials.push_back(s);
+    ++c.counts.trials;
+    if (c.groups.empty() || c.groups.back().world != k.world || c.groups.back().method != k.method)
+      c.groups.push_back({k.world, k.method, {}});
+    c.groups.back().trials.push_back(s);
   }
-  const std::string oracle_note = add_oracle_from(oracle_from, worlds, groups, rows, counts);
-  std::string missing;
-  if (spec) {
-    const auto expected = all_trials(*spec);
+  c.oracle_note = add_oracle_from(oracle_from, c.worlds, c.groups, c.rows, c.counts);
+  if (c.spec) {
+    const auto expected = all_trials(*c.spec);
     for (size_t i = 0; i < expected.size(); ++i) {
       const TrialKey& k = expected[i];
-      if ((spec->shard && !in_shard(i, *spec->shard)) || is_finished(out, k)) continue;
-      ++counts.missing;
-      missing += "- " + trial_name(k) + "\n";
+      if ((c.spec->shard && !in_shard(i, *c.spec->shard)) || is_finished(out, k)) continue;
+      ++c.counts.missing;
+      c.missing += "- " + trial_name(k) + "\n";
     }
   }
+  return c;
+}
 
+// When coverage first reached 0.90 and 0.95: the markdown rows and the CSV.
+std::pair<std::string, std::string> coverage_times(const std::vector<Group>& groups) {
+  std::string rows, csv = "world,method,trials,reached_90,time_to_90_median_s,reached_95,time_to_95_median_s\n";
+  for (const auto& g : groups) {
+    const auto [t90, n90] = g.reached(&TrialSummary::time_to_90_s);
+    const auto [t95, n95] = g.reached(&TrialSummary::time_to_95_s);
+    const std::string n = std::to_string(g.trials.size());
+    rows += "| " + g.world + " | " + g.method + " | " + opt(t90, 1) + " | " + std::to_string(n90) + "/" + n + " | " +
+            opt(t95, 1) + " | " + std::to_string(n95) + "/" + n + " |\n";
+    csv += g.world + "," + g.method + "," + n + "," + std::to_string(n90) + "," + (t90 ? fixed(*t90, 3) : "") + "," +
+           std::to_string(n95) + "," + (t95 ? fixed(*t95, 3) : "") + "\n";
+  }
+  return {rows, csv};
+}
+
+// Table II: table.csv, timing.csv and the markdown rows.
+struct MainTable {
   std::string csv =
       "world,method,trials,time_avg_s,time_max_s,time_min_s,"
       "distance_avg_m,distance_max_m,distance_min_m,coverage_mean,coverage_min,collisions,"
       "complete,stuck,time_cap,other_status,cap_s\n";
   std::string timing = "world,method,trials,planner_ms_median,frontier_update_ms_median\n";
-  std::string md_rows, reach_rows;
-  std::string reach_csv = "world,method,trials,reached_90,time_to_90_median_s,reached_95,time_to_95_median_s\n";
-  for (const auto& g : groups) {
-    const auto [t90, n90] = g.reached(&TrialSummary::time_to_90_s);
-    const auto [t95, n95] = g.reached(&TrialSummary::time_to_95_s);
-    const std::string n = std::to_string(g.trials.size());
-    reach_rows += "| " + g.world + " | " + g.method + " | " + opt(t90, 1) + " | " + std::to_string(n90) + "/" + n +
-                  " | " + opt(t95, 1) + " | " + std::to_string(n95) + "/" + n + " |\n";
-    reach_csv += g.world + "," + g.method + "," + n + "," + std::to_string(n90) + "," + (t90 ? fixed(*t90, 3) : "") +
-                 "," + std::to_string(n95) + "," + (t95 ? fixed(*t95, 3) : "") + "\n";
-  }
+  std::string md_rows;
+};
+
+MainTable main_table(const std::vector<Group>& groups, std::map<std::string, std::optional<WorldCap>>& caps) {
+  MainTable m;
   for (const auto& g : groups) {
     const Stats t = g.time(), d = g.distance();
     const auto st = g.statuses();
@@ -340,68 +355,78 @@ ReportCounts write_report(const fs::path& out, const fs::path& paper_csv, const 
     };
     const int complete = count("complete"), stuck = count("stuck"), timecap = count("time_cap");
     int other = 0;
-    for (const auto& [name, n] : st)
-      other += (name != "complete" && name != "stuck" && name != "time_cap") ? n : 0;
+    for (const auto& [name, n] : st) other += (name != "complete" && name != "stuck" && name != "time_cap") ? n : 0;
     const auto& cap = caps[g.world];
     const std::string cap_text = cap && g.method != kCapMethod ? fixed(cap->cap_s, 3) : "";
-    csv += g.world + "," + g.method + "," + std::to_string(g.trials.size()) + "," +
-           fixed(t.avg.value, 3) + "," + fixed(t.max.value, 3) + "," + fixed(t.min.value, 3) + "," +
-           fixed(d.avg.value, 3) + "," + fixed(d.max.value, 3) + "," + fixed(d.min.value, 3) + "," +
-           fixed(g.coverage_mean(), 6) + "," + fixed(g.coverage_min(), 6) + "," +
-           std::to_string(g.collisions()) + "," + std::to_string(complete) + "," +
-           std::to_string(stuck) + "," + std::to_string(timecap) + "," + std::to_string(other) +
-           "," + cap_text + "\n";
+    m.csv += g.world + "," + g.method + "," + std::to_string(g.trials.size()) + "," + fixed(t.avg.value, 3) + "," +
+             fixed(t.max.value, 3) + "," + fixed(t.min.value, 3) + "," + fixed(d.avg.value, 3) + "," +
+             fixed(d.max.value, 3) + "," + fixed(d.min.value, 3) + "," + fixed(g.coverage_mean(), 6) + "," +
+             fixed(g.coverage_min(), 6) + "," + std::to_string(g.collisions()) + "," + std::to_string(complete) +
+             "," + std::to_string(stuck) + "," + std::to_string(timecap) + "," + std::to_string(other) + "," +
+             cap_text + "\n";
     const auto planner = g.timing(&TrialSummary::planner_ms_median);
     const auto frontier = g.timing(&TrialSummary::frontier_update_ms_median);
-    timing += g.world + "," + g.method + "," + std::to_string(g.trials.size()) + "," +
-              (planner ? fixed(*planner, 3) : "") + "," + (frontier ? fixed(*frontier, 3) : "") +
-              "\n";
-    md_rows += "| " + g.world + " | " + g.method + " | " + std::to_string(g.trials.size()) + " | " +
-               t.avg.show(1) + " | " + t.max.show(1) + " | " + t.min.show(1) + " | " +
-               d.avg.show(1) + " | " + d.max.show(1) + " | " + d.min.show(1) + " | " +
-               fixed(g.coverage_mean(), 4) + " | " + fixed(g.coverage_min(), 4) + " | " +
-               std::to_string(g.collisions()) + " | " + statuses_text(st) + " | " +
-               opt(planner, 1) + " | " + opt(frontier, 3) + " |\n";
+    m.timing += g.world + "," + g.method + "," + std::to_string(g.trials.size()) + "," +
+                (planner ? fixed(*planner, 3) : "") + "," + (frontier ? fixed(*frontier, 3) : "") + "\n";
+    m.md_rows += "| " + g.world + " | " + g.method + " | " + std::to_string(g.trials.size()) + " | " + t.avg.show(1) +
+                 " | " + t.max.show(1) + " | " + t.min.show(1) + " | " + d.avg.show(1) + " | " + d.max.show(1) +
+                 " | " + d.min.show(1) + " | " + fixed(g.coverage_mean(), 4) + " | " + fixed(g.coverage_min(), 4) +
+                 " | " + std::to_string(g.collisions()) + " | " + statuses_text(st) + " | " + opt(planner, 1) +
+                 " | " + opt(frontier, 3) + " |\n";
   }
+  return m;
+}
 
-  const std::string oracle_text = against_oracle(groups);
-
-  std::string trials_csv =
+std::string trials_csv(const std::vector<std::pair<TrialSummary, bool>>& rows) {
+  std::string csv =
       "world,method,seed,status,exploration_time_s,distance_m,coverage,explored_volume_m3,"
       "collisions,sim_time_s,in_table\n";
   for (const auto& [s, in] : rows)
-    trials_csv += s.key.world + "," + s.key.method + "," + std::to_string(s.key.seed) + "," +
-                  s.status + "," + fixed(s.exploration_time_s, 3) + "," + fixed(s.distance_m, 3) +
-                  "," + fixed(s.coverage, 6) + "," + fixed(s.explored_volume_m3, 3) + "," +
-                  std::to_string(s.collisions) + "," + fixed(s.sim_time_s, 3) + "," +
-                  (in ? "1" : "0") + "\n";
+    csv += s.key.world + "," + s.key.method + "," + std::to_string(s.key.seed) + "," + s.status + "," +
+           fixed(s.exploration_time_s, 3) + "," + fixed(s.distance_m, 3) + "," + fixed(s.coverage, 6) + "," +
+           fixed(s.explored_volume_m3, 3) + "," + std::to_string(s.collisions) + "," + fixed(s.sim_time_s, 3) + "," +
+           (in ? "1" : "0") + "\n";
+  return csv;
+}
 
-  std::string caps_text;
-  for (const auto& w : worlds) {
-    const auto& cap = caps[w];
+std::string caps_text(Collected& c) {
+  std::string text;
+  for (const auto& w : c.worlds) {
+    const auto& cap = c.caps[w];
     if (cap)
-      caps_text += "- " + w + ": methods other than oto capped at " + fixed(cap->cap_s, 1) +
-                   " s = " + fixed(factor, 2) + " × oto's longest exploration time " +
-                   fixed(cap->max_oto_time_s, 1) + " s (seed " + std::to_string(cap->max_seed) +
-                   ")\n";
-    else if (oto_seeds[w].empty())
-      caps_text += "- " + w + ": no oto trials, no cap beyond the default\n";
+      text += "- " + w + ": methods other than oto capped at " + fixed(cap->cap_s, 1) + " s = " + fixed(c.factor, 2) +
+              " × oto's longest exploration time " + fixed(cap->max_oto_time_s, 1) + " s (seed " +
+              std::to_string(cap->max_seed) + ")\n";
+    else if (c.oto_seeds[w].empty())
+      text += "- " + w + ": no oto trials, no cap beyond the default\n";
     else
-      caps_text += "- " + w + ": cap unknown, " + std::to_string(oto_seeds[w].size()) + " of " +
-                   std::to_string(spec ? spec->trials : 0) + " oto trials finished\n";
+      text += "- " + w + ": cap unknown, " + std::to_string(c.oto_seeds[w].size()) + " of " +
+              std::to_string(c.spec ? c.spec->trials : 0) + " oto trials finished\n";
   }
+  return text;
+}
 
+std::string report_header(const Collected& c) {
   std::string md = "# Benchmark report\n\n";
-  if (spec) {
+  if (c.spec) {
     std::string ws, ms;
-    for (const auto& w : spec->worlds) ws += (ws.empty() ? "" : ", ") + w;
-    for (const auto& m : spec->methods) ms += (ms.empty() ? "" : ", ") + m;
-    md += "Worlds " + ws + "; methods " + ms + "; " + std::to_string(spec->trials) +
-          " trials each (seeds " + std::to_string(spec->seed_base) + "–" +
-          std::to_string(spec->seed_base + spec->trials - 1) + "); cap factor " + fixed(factor, 2) +
-          ". ";
+    for (const auto& w : c.spec->worlds) ws += (ws.empty() ? "" : ", ") + w;
+    for (const auto& m : c.spec->methods) ms += (ms.empty() ? "" : ", ") + m;
+    md += "Worlds " + ws + "; methods " + ms + "; " + std::to_string(c.spec->trials) + " trials each (seeds " +
+          std::to_string(c.spec->seed_base) + "–" + std::to_string(c.spec->seed_base + c.spec->trials - 1) +
+          "); cap factor " + fixed(c.factor, 2) + ". ";
   }
-  md += std::to_string(counts.trials) + " trials in the table.\n\n";
+  return md + std::to_string(c.counts.trials) + " trials in the table.\n\n";
+}
+
+}  // namespace
+
+ReportCounts write_report(const fs::path& out, const fs::path& paper_csv, const fs::path& oracle_from) {
+  Collected c = collect(out, oracle_from);
+  const auto [reach_rows, reach_csv] = coverage_times(c.groups);
+  const MainTable table = main_table(c.groups, c.caps);
+  const std::string oracle_text = against_oracle(c.groups);
+  std::string md = report_header(c);
   md +=
       "## Results (in the form of the paper's Table II)\n\n"
       "Exploration time in s, movement distance in m. \">X\": at least X, because trials stopped "
@@ -415,29 +440,29 @@ ReportCounts write_report(const fs::path& out, const fs::path& paper_csv, const 
       "distance min | "
       "coverage mean | coverage min | collisions | status | planning ms | frontier update ms |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n" +
-      md_rows +
+      table.md_rows +
       "\n## Time to coverage\n\n"
       "When the simulator's ground-truth coverage first reached 0.90 and 0.95 (s; median over the "
       "trials that reached it, and how many did; also coverage_time.csv). Methods stop by their own "
       "rules at different coverage, so this compares them at equal coverage.\n\n"
       "| world | method | time to 0.90 | reached | time to 0.95 | reached |\n|---|---|---|---|---|---|\n" +
-      reach_rows + "\n## Time caps\n\n" + caps_text;
-  if (!left_out.empty())
+      reach_rows + "\n## Time caps\n\n" + caps_text(c);
+  if (!c.left_out.empty())
     md +=
         "\n## Left out: ran past the cap (a shard without the cap); `oto_bench --resume` runs them "
         "again\n\n" +
-        left_out;
-  if (!missing.empty()) md += "\n## Not finished\n\n" + missing;
-  if (!oracle_text.empty()) md += "\n## Against the oracle\n\n" + oracle_note + oracle_text;
-  md += "\n## Against the paper\n\n" + comparison(groups, paper_csv);
+        c.left_out;
+  if (!c.missing.empty()) md += "\n## Not finished\n\n" + c.missing;
+  if (!oracle_text.empty()) md += "\n## Against the oracle\n\n" + c.oracle_note + oracle_text;
+  md += "\n## Against the paper\n\n" + comparison(c.groups, paper_csv);
   md += runlog_section(out);
 
-  write_text_atomic(out / "table.csv", csv);
-  write_text_atomic(out / "timing.csv", timing);
-  write_text_atomic(out / "trials.csv", trials_csv);
+  write_text_atomic(out / "table.csv", table.csv);
+  write_text_atomic(out / "timing.csv", table.timing);
+  write_text_atomic(out / "trials.csv", trials_csv(c.rows));
   write_text_atomic(out / "coverage_time.csv", reach_csv);
   write_text_atomic(out / "table.md", md);
-  return counts;
+  return c.counts;
 }
 
 void make_plots(const fs::path& out, const fs::path& repo, const fs::path& paper_csv, const fs::path& oracle_from) {
