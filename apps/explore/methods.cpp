@@ -12,6 +12,7 @@
 #include "oto/sim/errors.hpp"
 #include "oto/sim/oracle.hpp"
 #include "oto/sim/route_file.hpp"
+#include "oto/sim/yaml_fields.hpp"
 #include "planner_config.hpp"
 
 namespace oto::apps {
@@ -25,6 +26,23 @@ sim::JsonObject median_p95(std::vector<double> v) {
 }
 
 namespace {
+
+// planner: {map: ..., traversability: ..., NAME: the method's own keys}
+template <class Config>
+void write_planner_section(YAML::Emitter& out, const Config& c, const char* own) {
+  out << YAML::Key << "planner" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "map" << YAML::Value << YAML::BeginMap;
+  sim::yaml::write_fields(out, c.map);
+  out << YAML::EndMap << YAML::Key << "traversability" << YAML::Value << YAML::BeginMap;
+  sim::yaml::write_fields(out, c.traversability);
+  out << YAML::EndMap;
+  if (own) {
+    out << YAML::Key << own << YAML::Value << YAML::BeginMap;
+    sim::yaml::write_fields(out, c);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+}
 
 std::string route_csv(const Path& route) {
   std::string text = "x,y,z\n";
@@ -132,25 +150,27 @@ MethodRun tare_run(const MethodContext& ctx, const char* method) {
   run.report = [config](sim::JsonObject& summary, const sim::RunOutput&, const std::vector<CycleRecord>& cycles) {
     report_tare(config, summary, cycles);
   };
+  run.write_config = [config](YAML::Emitter& out) {
+    out << YAML::Key << "planner" << YAML::Value << YAML::BeginMap;
+    sim::yaml::write_fields(out, config);
+    out << YAML::EndMap;
+  };
   return run;
 }
 
+// own: the name of the method's planner section ("nbvp"), or nullptr.
 template <class P, class Config>
-MethodRun planner_run(const MethodContext& ctx, const Config& config) {
+MethodRun planner_run(const MethodContext& ctx, const Config& config, const char* own) {
   MethodRun run;
   const Pose2_5 start = ctx.scenario.start();
   run.build = [config, start] { return std::make_unique<P>(config, start); };
+  run.write_config = [config, own](YAML::Emitter& out) { write_planner_section(out, config, own); };
   return run;
 }
 
 MethodRun nearest_frontier_run(const MethodContext& ctx) {
-  const planners::tare::ExplorationConfig shared = load_planner_config(ctx.scenario, ctx.configs, ctx.seed, "tare");
-  planners::nearest_frontier::NearestFrontierPlanner::Config c;
-  c.map = shared.map;
-  c.traversability = shared.traversability;
-  c.sensor_height_m = shared.viewpoints.sensor_height_m;
-  c.validate();
-  return planner_run<planners::nearest_frontier::NearestFrontierPlanner>(ctx, c);
+  return planner_run<planners::nearest_frontier::NearestFrontierPlanner>(
+      ctx, load_nearest_frontier_config(ctx.scenario, ctx.configs, ctx.seed), "nearest_frontier");
 }
 
 }  // namespace
@@ -167,16 +187,16 @@ const std::vector<Method>& methods() {
       {"nbvp", "the NBVP baseline (receding-horizon RRT of next best views)",
        "planner: nbvp: (map and traversability from tare's)",
        [](const MethodContext& c) {
-         return planner_run<planners::nbvp::NbvpPlanner>(c, load_nbvp_config(c.scenario, c.configs, c.seed));
+         return planner_run<planners::nbvp::NbvpPlanner>(c, load_nbvp_config(c.scenario, c.configs, c.seed), "nbvp");
        }},
       {"gbp", "the GBP baseline (local RRG and global graph)", "planner: gbp: (map and traversability from tare's)",
        [](const MethodContext& c) {
-         return planner_run<planners::gbp::GbpPlanner>(c, load_gbp_config(c.scenario, c.configs, c.seed));
+         return planner_run<planners::gbp::GbpPlanner>(c, load_gbp_config(c.scenario, c.configs, c.seed), "gbp");
        }},
       {"oracle", "a reference route planned on the TRUE mesh (a known-map tour), driven as a route", "none",
        oracle_run},
       {"nearest_frontier", "the example planner: drive to the nearest reachable frontier, plan again there",
-       "none (map and traversability from tare's)", nearest_frontier_run},
+       "planner: nearest_frontier: (map and traversability from tare's)", nearest_frontier_run},
   };
   return all;
 }

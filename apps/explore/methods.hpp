@@ -3,6 +3,8 @@
 // planner and a declaration of the configuration it reads. Adding a method =
 // its module (planners/NAME/), one entry in methods.cpp and its CMake target.
 
+#include <yaml-cpp/yaml.h>
+
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -38,6 +40,9 @@ struct MethodRun {
   // Adds the method's own account to summary.json and files to the run folder.
   std::function<void(sim::JsonObject& summary, const sim::RunOutput& out, const std::vector<CycleRecord>& cycles)>
       report;
+  // Writes the method's effective parameters (its `planner:` section) into
+  // the map being emitted; empty: it has none.
+  std::function<void(YAML::Emitter& out)> write_config;
 };
 
 struct Method {

@@ -154,6 +154,17 @@ void add_planner_summary(sim::JsonObject& summary, const std::vector<apps::Cycle
               static_cast<uint64_t>(cycles.empty() ? 0 : cycles.back().stat("unreachable_subspaces")));
 }
 
+// Every declared key's value in this run: --config config.yaml runs it again.
+std::string effective_config(const sim::RunConfig& config, const apps::MethodRun& method) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  sim::write_run_config(out, config);
+  if (method.write_config) method.write_config(out);
+  out << YAML::EndMap;
+  return "# The effective configuration of this run (every key; --config this file to run it again).\n" +
+         std::string(out.c_str()) + "\n";
+}
+
 int run(const Args& args) {
   // Everything that can be wrong with the input is checked before any output exists.
   sim::RunOutput::check_target(args.out, args.replace);
@@ -188,6 +199,7 @@ int run(const Args& args) {
   if (method_run.report) method_run.report(summary, out, robot.cycles());
   if (method_run.explores) out.write_text("planner_cycles.csv", cycles_csv(robot.cycles()));
   out.write_text("summary.json", summary.str() + "\n");
+  out.write_text("config.yaml", effective_config(config, method_run));
   if (args.render) render(scenario, result, out);
   if (!args.save_map.empty() && robot.planner().occupancy_map())
     robot.planner().occupancy_map()->save(args.save_map.string());

@@ -9,6 +9,7 @@
 
 #include "oto/planners/gbp/gbp.hpp"
 #include "oto/planners/nbvp/nbvp.hpp"
+#include "oto/planners/nearest_frontier/nearest_frontier.hpp"
 #include "oto/planners/tare/exploration_planner.hpp"
 #include "oto/sim/scenario.hpp"
 
@@ -45,5 +46,10 @@ planners::nbvp::NbvpPlanner::Config load_nbvp_config(const sim::Scenario& scenar
                                               const std::vector<std::filesystem::path>& files, uint64_t seed);
 planners::gbp::GbpPlanner::Config load_gbp_config(const sim::Scenario& scenario,
                                             const std::vector<std::filesystem::path>& files, uint64_t seed);
+
+// The example planner: the TARE planner's map and traversability for the
+// scene, the run's sensor height, then `planner: nearest_frontier:` sections.
+planners::nearest_frontier::NearestFrontierPlanner::Config load_nearest_frontier_config(
+    const sim::Scenario& scenario, const std::vector<std::filesystem::path>& files, uint64_t seed);
 
 }  // namespace oto::apps

@@ -41,4 +41,15 @@ diff <(grep -vE '"wall_time_s"|"median"|"p95"' "$T/o1/summary.json") <(grep -vE 
   --seed 3 --out "$T/s1" --cache-dir "$T/cache" --no-render > /dev/null
 cmp "$T/p1/trajectory.csv" "$T/s1/trajectory.csv" \
   || { echo "FAIL: oto with only selective frontiers does not drive tare's trajectory"; exit 1; }
-echo "identical: metrics.csv (minus planner_ms) trajectory.csv trajectory.png summary.json (minus wall_time_s); oto deterministic; selective frontiers alone = tare"
+# A run folder's config.yaml holds every key's value: run again with it
+# alone, the same run (oto, and nbvp whose sampling box is unbounded: .inf).
+"$BIN" --world "$SRC/worlds/mini.yaml" --method oto --seed 3 --config "$T/o1/config.yaml" --out "$T/o3" \
+  --cache-dir "$T/cache" --no-render > /dev/null || { echo "FAIL: oto with its config.yaml"; exit 1; }
+cmp "$T/o1/trajectory.csv" "$T/o3/trajectory.csv" && cmp "$T/o1/config.yaml" "$T/o3/config.yaml" \
+  || { echo "FAIL: oto again from its config.yaml differs"; exit 1; }
+"$BIN" --world "$SRC/worlds/mini.yaml" --method nbvp --seed 3 --out "$T/n1" --cache-dir "$T/cache" --no-render > /dev/null
+"$BIN" --world "$SRC/worlds/mini.yaml" --method nbvp --seed 3 --config "$T/n1/config.yaml" --out "$T/n2" \
+  --cache-dir "$T/cache" --no-render > /dev/null || { echo "FAIL: nbvp with its config.yaml"; exit 1; }
+cmp "$T/n1/trajectory.csv" "$T/n2/trajectory.csv" || { echo "FAIL: nbvp again from its config.yaml differs"; exit 1; }
+grep -q "sample_half_extent_m: .inf" "$T/n1/config.yaml" || { echo "FAIL: nbvp config.yaml lacks the unbounded box"; exit 1; }
+echo "identical: metrics.csv (minus planner_ms) trajectory.csv trajectory.png summary.json (minus wall_time_s); oto deterministic; selective frontiers alone = tare; config.yaml reruns the run"

@@ -144,7 +144,11 @@ void OtoConfig::validate() const {
   if (!(enclosed_redetect_s >= 0.0)) throw std::invalid_argument("enclosed_redetect_s: must be >= 0");
   evaluation.validate();
   enclosed.validate();
-  refine.validate();
+  try {
+    refine.validate();
+  } catch (const std::invalid_argument&) {  // the key a file sets
+    throw std::invalid_argument("refinement_radius_m: must be > 0");
+  }
 }
 
 tare::Strategies make_strategies(const OtoConfig& config) {

@@ -29,6 +29,14 @@ void Section::allow_only(std::initializer_list<const char*> keys) const {
   }
 }
 
+void Section::allow_only(const std::vector<std::string>& keys) const {
+  if (!node_.IsMap()) throw InputError(file_, path_, "expected a map");
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) throw InputError(file_, key_path(key), "unknown key");
+  }
+}
+
 YAML::Node Section::required(const std::string& key) const {
   if (!has(key)) fail(key, "missing required key");
   return node_[key];
@@ -44,7 +52,10 @@ double Section::number(const std::string& key) const {
   YAML::Node n = required(key);
   if (!n.IsScalar()) fail(key, "expected a number");
   double v = 0.0;
-  if (!YAML::convert<double>::decode(n, v) || !std::isfinite(v)) fail(key, "expected a finite number, got '" + n.Scalar() + "'");
+  // +infinity (.inf) stands for "unbounded" where a key allows it (its
+  // Config's validate() decides); NaN and -infinity are never a setting.
+  const bool ok = YAML::convert<double>::decode(n, v) && (std::isfinite(v) || v > 0.0);
+  if (!ok) fail(key, "expected a number (or .inf), got '" + n.Scalar() + "'");
   return v;
 }
 

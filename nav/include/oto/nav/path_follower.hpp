@@ -29,6 +29,15 @@ class PathFollower {
     double goal_tolerance_m = 0.25;  // path end reached within this
     double corner_speed_mps = 0.4;   // speed for sharp corners (slows before them)
     // Throws std::invalid_argument("field: reason").
+    // The keys a config file sets (the limits come from the body's).
+    static void fields(auto& v, auto& c) {
+      v("yaw_gain_per_s", c.yaw_gain_per_s);
+      v("turn_in_place_heading_error_rad", c.turn_in_place_heading_error_rad);
+      v("full_speed_heading_error_rad", c.full_speed_heading_error_rad);
+      v("lookahead_m", c.lookahead_m);
+      v("goal_tolerance_m", c.goal_tolerance_m);
+      v("corner_speed_mps", c.corner_speed_mps);
+    }
     void validate() const;
   };
 

@@ -51,6 +51,12 @@ class OccupancyMap {
     // middle of a cell layer instead of on a cell boundary, where range
     // noise would split the floor over two layers. See z_shift_for_ground().
     double z_shift_m = 0.0;
+    // The keys a config file sets (oto/sim/yaml_fields.hpp).
+    static void fields(auto& v, auto& c) {
+      v("resolution_m", c.resolution_m);
+      v("prob_hit", c.prob_hit);
+      v("prob_miss", c.prob_miss);
+    }
     void validate() const;  // throws std::invalid_argument naming the field
   };
 

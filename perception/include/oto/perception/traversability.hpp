@@ -42,6 +42,14 @@ class TraversabilityMap {
     // edges). Off only for escaping a pocket: a gap the body fits through with
     // less than a cell to spare each side has walls in the neighbour cells.
     bool require_support = true;
+    // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+    static void fields(auto& v, auto& c) {
+      v("safety_margin_m", c.safety_margin_m);
+      v("comfort_margin_m", c.comfort_margin_m);
+      v("proximity_cost", c.proximity_cost);
+      v("max_step_cells", c.max_step_cells);
+      v("floor_fill_m", c.floor_fill_m);
+    }
     void validate() const;
   };
 

@@ -2,6 +2,8 @@
 // All simulator parameters of a run, loaded from YAML files layered over the
 // built-in defaults (later files override earlier ones, key by key).
 
+#include <yaml-cpp/yaml.h>
+
 #include <filesystem>
 #include <vector>
 
@@ -26,5 +28,10 @@ struct RunConfig {
 // Throws InputError naming the file and the key on syntax errors, unknown
 // keys, wrong types and out-of-range values.
 RunConfig load_run_config(const std::vector<std::filesystem::path>& files);
+
+// Writes the effective values of every declared key as the top-level
+// sections lidar, vehicle, sim and ground_truth of the map being emitted
+// (what config.yaml in a run folder holds).
+void write_run_config(YAML::Emitter& out, const RunConfig& config);
 
 }  // namespace oto::sim

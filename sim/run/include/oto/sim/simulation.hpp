@@ -23,6 +23,16 @@ struct SimConfig {
   double stuck_radius_m = 0.5;      // progress = leaving this radius
   double distance_step_m = 0.2;     // distance accumulates steps of at least this (CMU)
   double trajectory_rate_hz = 10.0;
+  // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+  static void fields(auto& v, auto& c) {
+    v("vehicle_rate_hz", c.vehicle_rate_hz);
+    v("planning_period_s", c.planning_period_s);
+    v("time_cap_s", c.time_cap_s);
+    v("stuck_timeout_s", c.stuck_timeout_s);
+    v("stuck_radius_m", c.stuck_radius_m);
+    v("distance_step_m", c.distance_step_m);
+    v("trajectory_rate_hz", c.trajectory_rate_hz);
+  }
   void validate() const;
 };
 

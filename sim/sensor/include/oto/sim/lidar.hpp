@@ -24,6 +24,18 @@ struct LidarConfig {
 
   // The real VLP-16: 0.2 deg azimuth steps at 10 Hz.
   static LidarConfig vlp16_real();
+  // The keys a config file sets (see oto/sim/yaml_fields.hpp); `preset` is read apart.
+  static void fields(auto& v, auto& c) {
+    v("channels", c.channels);
+    v("vertical_min_deg", c.vertical_min_deg);
+    v("vertical_max_deg", c.vertical_max_deg);
+    v("azimuth_samples", c.azimuth_samples);
+    v("rate_hz", c.rate_hz);
+    v("min_range_m", c.min_range_m);
+    v("max_range_m", c.max_range_m);
+    v("range_noise_sigma_m", c.range_noise_sigma_m);
+    v("sensor_height_m", c.sensor_height_m);
+  }
   void validate() const;  // throws ConfigValueError naming the key
 };
 

@@ -19,6 +19,13 @@ struct GroundTruthConfig {
   double ground_cell_m = 0.25;   // flood-fill cell size on the walkable surface
   double pose_spacing_m = 1.0;   // spacing of the view poses sampled on reachable ground
   int threads = 2;               // worker threads for the view-pose scans
+  // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+  static void fields(auto& v, auto& c) {
+    v("voxel_m", c.voxel_m);
+    v("ground_cell_m", c.ground_cell_m);
+    v("pose_spacing_m", c.pose_spacing_m);
+    v("threads", c.threads);
+  }
   void validate() const;
 };
 

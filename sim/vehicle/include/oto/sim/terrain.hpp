@@ -15,6 +15,14 @@ struct BodyConfig {
   double ground_clearance_m = 0.15;  // lowest body point above the ground
   double max_step_m = 0.25;          // largest step up or down between ticks
   double max_slope_deg = 20.0;       // steepest walkable surface
+  // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+  static void fields(auto& v, auto& c) {
+    v("footprint_radius_m", c.footprint_radius_m);
+    v("height_m", c.height_m);
+    v("ground_clearance_m", c.ground_clearance_m);
+    v("max_step_m", c.max_step_m);
+    v("max_slope_deg", c.max_slope_deg);
+  }
   void validate() const;
 };
 

@@ -16,6 +16,13 @@ struct VehicleConfig {
   double max_accel_mps2 = 2.5;
   double max_yaw_rate_dps = 90.0;
   BodyConfig body;
+  // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+  static void fields(auto& v, auto& c) {
+    v("max_speed_mps", c.max_speed_mps);
+    v("max_accel_mps2", c.max_accel_mps2);
+    v("max_yaw_rate_dps", c.max_yaw_rate_dps);
+    v.section("body", c.body);
+  }
   void validate() const;
 };
 

@@ -30,6 +30,7 @@ class Section {
 
   // Rejects keys not listed (typos must not silently fall back to defaults).
   void allow_only(std::initializer_list<const char*> keys) const;
+  void allow_only(const std::vector<std::string>& keys) const;
 
   Section section(const std::string& key) const;  // required map
   double number(const std::string& key) const;

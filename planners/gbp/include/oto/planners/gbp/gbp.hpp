@@ -76,6 +76,26 @@ class GbpPlanner : public Planner {
     // targets); 0: never.
     int give_up_views = 3;
     uint64_t seed = 1;
+    // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+    static void fields(auto& v, auto& c) {
+      v.xy("local_half_extent_xy_m", c.local_half_extent_m);  // x and y alike
+      v("local_half_extent_z_m", c.local_half_extent_m.z());
+      v("max_edge_m", c.max_edge_m);
+      v("neighbour_radius_m", c.neighbour_radius_m);
+      v("max_vertices", c.max_vertices);
+      v("max_samples", c.max_samples);
+      v("length_penalty_per_m", c.length_penalty_per_m);
+      v("direction_penalty_per_m", c.direction_penalty_per_m);
+      v("execute_length_m", c.execute_length_m);
+      v("frontier_unknown_fraction", c.frontier_unknown_fraction);
+      v("zero_gain_m3", c.zero_gain_m3);
+      v("frontier_spacing_m", c.frontier_spacing_m);
+      v("max_new_frontiers", c.max_new_frontiers);
+      v("trajectory_spacing_m", c.trajectory_spacing_m);
+      v("replan_remaining_m", c.replan_remaining_m);
+      v("give_up_views", c.give_up_views);
+      v("gain_range_m", c.gain.range_m);
+    }
     void validate() const;  // throws std::invalid_argument naming the field
   };
 

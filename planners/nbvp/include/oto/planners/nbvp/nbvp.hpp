@@ -75,6 +75,19 @@ class NbvpPlanner : public Planner {
     // have reached (the box of sensor ranges around the scan origins).
     double sample_half_extent_m = std::numeric_limits<double>::infinity();
     uint64_t seed = 1;
+    // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+    static void fields(auto& v, auto& c) {
+      v("max_edge_m", c.max_edge_m);
+      v("degressive_coeff_per_m", c.degressive_coeff_per_m);
+      v("initial_nodes", c.initial_nodes);
+      v("cutoff_nodes", c.cutoff_nodes);
+      v("max_failures_per_node", c.max_failures_per_node);
+      v("zero_gain_m3", c.zero_gain_m3);
+      v("done_after_cycles", c.done_after_cycles);
+      v("execute_length_m", c.execute_length_m);
+      v("sample_half_extent_m", c.sample_half_extent_m);
+      v("gain_range_m", c.gain.range_m);
+    }
     void validate() const;  // throws std::invalid_argument naming the field
   };
 

@@ -22,6 +22,13 @@ class NearestFrontierPlanner : public Planner {
     int min_cluster_cells = 8;     // smaller clusters are noise
     double goal_radius_m = 1.5;    // a cluster is driven to: the floor this close to its lowest cell
     double visited_radius_m = 1.0;  // goals this close to one already reached are not taken again
+    // The keys of its `planner: nearest_frontier:` section (oto/sim/yaml_fields.hpp).
+    static void fields(auto& v, auto& c) {
+      v("window_m", c.window_m);
+      v("min_cluster_cells", c.min_cluster_cells);
+      v("goal_radius_m", c.goal_radius_m);
+      v("visited_radius_m", c.visited_radius_m);
+    }
     // Throws std::invalid_argument("field: reason").
     void validate() const;
   };

@@ -63,6 +63,18 @@ class EnclosedRegionDetector {
     int quadrant_threshold = 4;         // lambda: occupied when a quadrant holds more normals than this
     int min_occupied_quadrants = 3;     // enclosed if at least this many quadrants are occupied
     double ransac_distance_m = 0.2;     // RANSAC inlier distance to a wall plane
+    // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+    static void fields(auto& v, auto& c) {
+      v("box_size_xy_m", c.box_size_xy_m);
+      v("box_height_m", c.box_height_m);
+      v("ground_height_m", c.ground_height_m);
+      v("sample_radius_m", c.sample_radius_m);
+      v("normal_neighbours", c.normal_neighbours);
+      v("max_normal_tilt_deg", c.max_normal_tilt_deg);
+      v("quadrant_threshold", c.quadrant_threshold);
+      v("min_occupied_quadrants", c.min_occupied_quadrants);
+      v("ransac_distance_m", c.ransac_distance_m);
+    }
     void validate() const;              // throws std::invalid_argument("field: reason")
   };
 

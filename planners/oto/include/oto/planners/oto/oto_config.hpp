@@ -20,6 +20,21 @@ struct OtoConfig {
   bool refinement = false;  // §III-C: Algorithm 2
   RefinementConfig refine;
   bool any() const { return selective_frontiers || evaluation.any() || refinement; }
+  // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+  static void fields(auto& v, auto& c) {
+    v("selective_frontiers", c.selective_frontiers);
+    v("enclosed_cost", c.evaluation.enclosed_cost);
+    v("path_cost", c.evaluation.path_cost);
+    v("direction_cost", c.evaluation.direction_cost);
+    v("refinement", c.refinement);
+    v("w_r", c.evaluation.w_r);
+    v("w_l", c.evaluation.w_l);
+    v("w_d", c.evaluation.w_d);
+    v("refinement_radius_m", c.refine.radius_m);
+    v("enclosed_redetect_m", c.enclosed_redetect_m);
+    v("enclosed_redetect_s", c.enclosed_redetect_s);
+    v.section("enclosed", c.enclosed);
+  }
   void validate() const;  // throws std::invalid_argument("field: reason")
 };
 

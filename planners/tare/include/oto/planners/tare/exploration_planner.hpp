@@ -60,6 +60,20 @@ struct ExplorationConfig {
   // with selective updating, to count disagreements): it steers nothing.
   bool measure_full_frontier = false;
   uint64_t seed = 1;
+  // The keys a config file sets in its planner section (see oto/sim/yaml_fields.hpp).
+  static void fields(auto& v, auto& c) {
+    v.section("oto", c.oto);
+    v.section("map", c.map);
+    v.section("traversability", c.traversability);
+    v.section("viewpoints", c.viewpoints);
+    v.section("coverage", c.coverage);
+    v.section("selection", c.selection);
+    v.section("subspaces", c.subspaces);
+    v("frontier_window_m", c.frontier_window_m);
+    v("frontier_cluster_min_cells", c.frontier_cluster_min_cells);
+    v("local_tour_kicks", c.local_tour_kicks);
+    v("global_tour_kicks", c.global_tour_kicks);
+  }
   void validate() const;
 };
 

@@ -23,6 +23,13 @@ class Subspaces {
     double cell_height_m = 10.0;    // one layer for single-level worlds; deck spacing for garages
     double min_gain = 15.0;         // a viewpoint at least this good keeps its cell exploring
     double reached_radius_m = 2.0;  // a goal this close to the robot is reached
+    // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+    static void fields(auto& v, auto& c) {
+      v("cell_size_m", c.cell_size_m);
+      v("cell_height_m", c.cell_height_m);
+      v("min_gain", c.min_gain);
+      v("reached_radius_m", c.reached_radius_m);
+    }
     void validate() const;
   };
   Subspaces(const Eigen::AlignedBox3d& bounds_W, const Config& config);

@@ -15,6 +15,10 @@ class SurfaceCoverage {
  public:
   struct Config {
     double coverage_range_m = 7.5;  // TARE: 7.5 m indoor, 12 m garage
+    // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+    static void fields(auto& v, auto& c) {
+      v("coverage_range_m", c.coverage_range_m);
+    }
     void validate() const;
   };
   SurfaceCoverage(const perception::OccupancyMap& map, const Config& config);

@@ -18,6 +18,12 @@ struct SelectionConfig {
   int tries = 10;               // TARE: 10
   int random_pool = 3;          // later tries pick uniformly among the best few
   double min_gain = 15.0;       // stop covering when the best marginal gain (cells) falls below
+  // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+  static void fields(auto& v, auto& c) {
+    v("tries", c.tries);
+    v("random_pool", c.random_pool);
+    v("min_gain", c.min_gain);
+  }
   void validate() const;
 };
 

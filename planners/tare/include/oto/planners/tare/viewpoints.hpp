@@ -22,6 +22,15 @@ struct ViewpointConfig {
   double min_range_m = 0.5;
   int target_block_cells = 3;    // targets pooled into 0.9 m blocks at 0.3 m
   double min_clearance_m = 0.6;  // viewpoints keep this far from obstacles (body 0.3 m + 0.3 m)
+  // The keys a config file sets (see oto/sim/yaml_fields.hpp).
+  static void fields(auto& v, auto& c) {
+    v("horizon_size_m", c.horizon_size_m);
+    v("lattice_resolution_m", c.lattice_resolution_m);
+    v("horizon_half_height_m", c.horizon_half_height_m);
+    v("min_range_m", c.min_range_m);
+    v("target_block_cells", c.target_block_cells);
+    v("min_clearance_m", c.min_clearance_m);
+  }
   void validate() const;
 };
 
