@@ -12,6 +12,9 @@ target_link_libraries(oto_robot_stack INTERFACE oto_sim oto_nav oto_planner_api)
 # oto_explore: one run. The methods' registry and their parameters from the run's YAML files.
 add_library(oto_app_config explore/planner_config.cpp explore/methods.cpp)
 target_include_directories(oto_app_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/explore)
+# The planner profiles (configs/tare_*.yaml) are found in the source tree
+# unless OTO_CONFIG_DIR names another folder.
+target_compile_definitions(oto_app_config PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(oto_app_config PUBLIC oto_sim oto_planners oto_robot_stack oto_app_common PRIVATE oto_oracle yaml-cpp oto_warnings)
 
 add_executable(oto_explore explore/oto_explore.cpp)

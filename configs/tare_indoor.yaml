@@ -1,7 +1,10 @@
 # TARE's planner parameters for single-level scenes (maze, indoor): TARE's
-# published indoor settings (DESIGN.md §4). These equal the built-in defaults
-# for worlds with multi_level: false; pass with --config to change them.
+# published indoor settings (DESIGN.md §4). The profile of every world with
+# multi_level: false (unless the world's planner_profile or --profile names
+# another); the header defaults hold the rest.
 planner:
+  # frontier_window_m and subspaces.cell_size_m follow the horizon (2 x and
+  # 1/5 of it, as in TARE) unless set.
   map:
     resolution_m: 0.3            # TARE's rolling occupancy grid
   viewpoints:
@@ -14,9 +17,7 @@ planner:
     tries: 10                    # randomized greedy set covers per cycle
     min_gain: 15.0
   subspaces:
-    cell_size_m: 6.0             # horizon / 5
     cell_height_m: 20.0          # one layer
-  frontier_window_m: 60.0        # full frontier detection window (2 x horizon)
   traversability:
     safety_margin_m: 0.15        # hard clearance beyond the 0.3 m footprint
     comfort_margin_m: 0.45       # closer than this costs extra

@@ -139,7 +139,7 @@ void report_tare(const planners::tare::ExplorationConfig& config, sim::JsonObjec
 }
 
 MethodRun tare_run(const MethodContext& ctx, const char* method) {
-  planners::tare::ExplorationConfig config = load_planner_config(ctx.scenario, ctx.configs, ctx.seed, method);
+  planners::tare::ExplorationConfig config = load_planner_config(ctx.scenario, ctx.configs, ctx.seed, method, ctx.profile);
   config.measure_full_frontier = ctx.measure_full_frontier;
   MethodRun run;
   const Pose2_5 start = ctx.scenario.start();
@@ -170,7 +170,7 @@ MethodRun planner_run(const MethodContext& ctx, const Config& config, const char
 
 MethodRun nearest_frontier_run(const MethodContext& ctx) {
   return planner_run<planners::nearest_frontier::NearestFrontierPlanner>(
-      ctx, load_nearest_frontier_config(ctx.scenario, ctx.configs, ctx.seed), "nearest_frontier");
+      ctx, load_nearest_frontier_config(ctx.scenario, ctx.configs, ctx.seed, ctx.profile), "nearest_frontier");
 }
 
 }  // namespace
@@ -187,11 +187,11 @@ const std::vector<Method>& methods() {
       {"nbvp", "the NBVP baseline (receding-horizon RRT of next best views)",
        "planner: nbvp: (map and traversability from tare's)",
        [](const MethodContext& c) {
-         return planner_run<planners::nbvp::NbvpPlanner>(c, load_nbvp_config(c.scenario, c.configs, c.seed), "nbvp");
+         return planner_run<planners::nbvp::NbvpPlanner>(c, load_nbvp_config(c.scenario, c.configs, c.seed, c.profile), "nbvp");
        }},
       {"gbp", "the GBP baseline (local RRG and global graph)", "planner: gbp: (map and traversability from tare's)",
        [](const MethodContext& c) {
-         return planner_run<planners::gbp::GbpPlanner>(c, load_gbp_config(c.scenario, c.configs, c.seed), "gbp");
+         return planner_run<planners::gbp::GbpPlanner>(c, load_gbp_config(c.scenario, c.configs, c.seed, c.profile), "gbp");
        }},
       {"oracle", "a reference route planned on the TRUE mesh (a known-map tour), driven as a route", "none",
        oracle_run},

@@ -28,6 +28,7 @@ struct MethodContext {
   const std::vector<std::filesystem::path>& configs;  // the --config files, in order
   uint64_t seed = 1;
   std::filesystem::path route;       // --route (route only)
+  std::filesystem::path profile;     // --profile: the planner profile (empty: the world's)
   bool measure_full_frontier = false;  // tare, oto only
 };
 

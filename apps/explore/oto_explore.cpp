@@ -35,6 +35,7 @@ struct Args {
   std::filesystem::path out;
   bool replace = false;
   std::vector<std::filesystem::path> configs;
+  std::filesystem::path profile;
   std::filesystem::path cache_dir = apps::default_cache_dir();
   bool render = true;
   std::filesystem::path save_map;
@@ -43,10 +44,12 @@ struct Args {
 
 const char* kUsage =
     "usage: oto_explore --world FILE.yaml --out DIR [--replace] [--method route] [--route FILE.csv]\n"
-    "                   [--seed N] [--config FILE.yaml]... [--cache-dir DIR] [--no-render]\n"
+    "                   [--seed N] [--profile FILE.yaml] [--config FILE.yaml]... [--cache-dir DIR] [--no-render]\n"
     "                   [--save-map FILE.bt] [--measure-full-frontier]\n"
     "       oto_explore --list-methods\n"
     "  --out DIR: a new folder, or (with --replace) the folder of an earlier run, which is replaced\n"
+    "  --profile: the planner's profile (default: the world's planner_profile, else configs/tare_garage.yaml\n"
+    "             for multi-level worlds and configs/tare_indoor.yaml for others)\n"
     "  --list-methods: one method a line, with what it is and the configuration it reads\n";
 
 void list_methods() {
@@ -69,6 +72,7 @@ Args parse(int argc, char** argv) {
     else if (flag == "--out") a.out = value();
     else if (flag == "--replace") a.replace = true;
     else if (flag == "--config") a.configs.emplace_back(value());
+    else if (flag == "--profile") a.profile = value();
     else if (flag == "--cache-dir") a.cache_dir = value();
     else if (flag == "--no-render") a.render = false;
     else if (flag == "--save-map") a.save_map = value();
@@ -171,8 +175,8 @@ int run(const Args& args) {
   const sim::RunConfig config = sim::load_run_config(args.configs);
   sim::Scenario scenario(args.world, config);
   const apps::Method& method = *apps::find_method(args.method);
-  const apps::MethodContext context{args.world,  scenario, config, args.configs, args.seed, args.route,
-                                    args.measure_full_frontier};
+  const apps::MethodContext context{args.world, scenario,   config, args.configs, args.seed,
+                                    args.route, args.profile, args.measure_full_frontier};
   apps::MethodRun method_run = method.setup(context);
 
   const sim::GroundTruth& gt = scenario.ground_truth(args.cache_dir);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "oto/sim/yaml_fields.hpp"
@@ -23,8 +24,8 @@ void read_section(const Section& s, planners::tare::ExplorationConfig& c) {
 // resolution, clearances and footprint) and take the sensor from the run.
 template <class Config>
 Config baseline_config(const sim::Scenario& scenario, const std::vector<std::filesystem::path>& files,
-                       uint64_t seed, const char* section) {
-  const planners::tare::ExplorationConfig shared = load_planner_config(scenario, files, seed, "tare");
+                       uint64_t seed, const std::filesystem::path& profile, const char* section) {
+  const planners::tare::ExplorationConfig shared = load_planner_config(scenario, files, seed, "tare", profile);
   Config c;
   c.map = shared.map;
   c.traversability = shared.traversability;
@@ -51,8 +52,9 @@ Config baseline_config(const sim::Scenario& scenario, const std::vector<std::fil
 }  // namespace
 
 planners::nearest_frontier::NearestFrontierPlanner::Config load_nearest_frontier_config(
-    const sim::Scenario& scenario, const std::vector<std::filesystem::path>& files, uint64_t seed) {
-  const planners::tare::ExplorationConfig shared = load_planner_config(scenario, files, seed, "tare");
+    const sim::Scenario& scenario, const std::vector<std::filesystem::path>& files, uint64_t seed,
+    const std::filesystem::path& profile) {
+  const planners::tare::ExplorationConfig shared = load_planner_config(scenario, files, seed, "tare", profile);
   planners::nearest_frontier::NearestFrontierPlanner::Config c;
   c.map = shared.map;
   c.traversability = shared.traversability;
@@ -69,34 +71,31 @@ planners::nearest_frontier::NearestFrontierPlanner::Config load_nearest_frontier
 }
 
 planners::nbvp::NbvpPlanner::Config load_nbvp_config(const sim::Scenario& scenario,
-                                              const std::vector<std::filesystem::path>& files, uint64_t seed) {
-  return baseline_config<planners::nbvp::NbvpPlanner::Config>(scenario, files, seed, "nbvp");
+                                                     const std::vector<std::filesystem::path>& files, uint64_t seed,
+                                                     const std::filesystem::path& profile) {
+  return baseline_config<planners::nbvp::NbvpPlanner::Config>(scenario, files, seed, profile, "nbvp");
 }
 
 planners::gbp::GbpPlanner::Config load_gbp_config(const sim::Scenario& scenario,
-                                            const std::vector<std::filesystem::path>& files, uint64_t seed) {
-  return baseline_config<planners::gbp::GbpPlanner::Config>(scenario, files, seed, "gbp");
+                                                   const std::vector<std::filesystem::path>& files, uint64_t seed,
+                                                   const std::filesystem::path& profile) {
+  return baseline_config<planners::gbp::GbpPlanner::Config>(scenario, files, seed, profile, "gbp");
 }
 
-planners::tare::ExplorationConfig scene_defaults(bool multi_level) {
-  planners::tare::ExplorationConfig c;
-  if (multi_level) {  // TARE garage: 40 x 40 viewpoints at 1.2 m, coverage 12 m
-    c.viewpoints.horizon_size_m = 48.0;
-    c.viewpoints.lattice_resolution_m = 1.2;
-    c.coverage.coverage_range_m = 12.0;
-    c.subspaces.cell_size_m = 48.0 / 5.0;
-    c.subspaces.cell_height_m = 3.5;  // one layer per deck
-  } else {  // TARE indoor: 50 x 50 viewpoints at 0.6 m, coverage 7.5 m
-    c.viewpoints.horizon_size_m = 30.0;
-    c.viewpoints.lattice_resolution_m = 0.6;
-    c.coverage.coverage_range_m = 7.5;
-    c.subspaces.cell_size_m = 30.0 / 5.0;
-    c.subspaces.cell_height_m = 20.0;  // one layer
-  }
-  c.frontier_window_m = 2.0 * c.viewpoints.horizon_size_m;
-  // Determinism: the ATSP local search stops on its kick count, never on the clock.
-  c.atsp.time_budget_ms = std::numeric_limits<double>::infinity();
-  return c;
+std::filesystem::path default_config_dir() {
+  if (const char* dir = std::getenv("OTO_CONFIG_DIR")) return dir;
+  return std::filesystem::path(OTO_SOURCE_DIR) / "configs";
+}
+
+std::filesystem::path planner_profile(const sim::Scenario& scenario, const std::filesystem::path& chosen) {
+  std::filesystem::path profile = chosen;
+  if (profile.empty()) profile = scenario.spec().planner_profile;
+  if (profile.empty())
+    profile = default_config_dir() / (scenario.spec().multi_level ? "tare_garage.yaml" : "tare_indoor.yaml");
+  if (!std::filesystem::is_regular_file(profile))
+    throw sim::InputError(profile.string(), "",
+                          "planner profile not found (set OTO_CONFIG_DIR to the configs folder, or pass --profile)");
+  return profile;
 }
 
 planners::oto::OtoConfig oto_all_on() {
@@ -131,13 +130,17 @@ void apply_planner_sections(const std::vector<std::filesystem::path>& files, pla
 }
 
 planners::tare::ExplorationConfig load_planner_config(const sim::Scenario& scenario,
-                                               const std::vector<std::filesystem::path>& files, uint64_t seed,
-                                               const std::string& method) {
+                                                      const std::vector<std::filesystem::path>& files, uint64_t seed,
+                                                      const std::string& method, const std::filesystem::path& profile) {
   const auto& spec = scenario.spec();
-  planners::tare::ExplorationConfig c = scene_defaults(spec.multi_level);
+  planners::tare::ExplorationConfig c;
+  // Determinism: the ATSP local search stops on its kick count, never on the clock.
+  c.atsp.time_budget_ms = std::numeric_limits<double>::infinity();
   if (method == "oto") c.oto = oto_all_on();
   else if (method != "tare") throw std::invalid_argument("load_planner_config: unknown method " + method);
-  apply_planner_sections(files, c, method == "oto");
+  std::vector<std::filesystem::path> layered{planner_profile(scenario, profile)};
+  layered.insert(layered.end(), files.begin(), files.end());
+  apply_planner_sections(layered, c, method == "oto");
   // What the run fixes, not the planner config: the world's extent, the
   // sensor and the vehicle body.
   const auto& body = scenario.config().vehicle.body;

@@ -14,7 +14,7 @@ sim::RunResult run_method(const sim::Scenario& scenario, const std::string& name
   EXPECT_NE(method, nullptr);
   const std::filesystem::path world = std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml";
   const std::vector<std::filesystem::path> configs;
-  const apps::MethodContext context{world, scenario, scenario.config(), configs, 1, {}, false};
+  const apps::MethodContext context{world, scenario, scenario.config(), configs, 1, {}, {}, false};
   apps::MethodRun run = method->setup(context);
   apps::RobotStack robot(run.build(), scenario.config().follower);
   return sim::run_simulation(scenario.sim_world(), scenario.config().vehicle, scenario.config().sim, robot, 1);

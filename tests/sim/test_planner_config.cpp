@@ -30,16 +30,48 @@ void expect_same_scene_parameters(const planners::tare::ExplorationConfig& a,
   EXPECT_EQ(a.traversability.proximity_cost, b.traversability.proximity_cost);
 }
 
-// Each preset, applied over the other scene's defaults, gives its own scene's
-// defaults: the file writes out every parameter in which the scenes differ.
-TEST(PlannerConfig, PresetsEqualSceneDefaults) {
-  planners::tare::ExplorationConfig indoor = scene_defaults(true);
-  apply_planner_sections({kConfigs / "tare_indoor.yaml"}, indoor);
-  expect_same_scene_parameters(indoor, scene_defaults(false));
-  planners::tare::ExplorationConfig garage = scene_defaults(false);
-  apply_planner_sections({kConfigs / "tare_garage.yaml"}, garage);
-  expect_same_scene_parameters(garage, scene_defaults(true));
-  EXPECT_NE(scene_defaults(true).viewpoints.horizon_size_m, scene_defaults(false).viewpoints.horizon_size_m);
+// A scene's profile applied over the header defaults.
+planners::tare::ExplorationConfig profile(bool multi_level) {
+  planners::tare::ExplorationConfig c;
+  apply_planner_sections({kConfigs / (multi_level ? "tare_garage.yaml" : "tare_indoor.yaml")}, c);
+  return c;
+}
+
+// The profiles hold TARE's published settings (indoor: 50 x 50 viewpoints at
+// 0.6 m, coverage 7.5 m; garage: 40 x 40 at 1.2 m, 12 m, one subspace layer
+// per deck), and each, applied over the other, gives itself: it writes out
+// every parameter in which the scenes differ.
+TEST(PlannerConfig, ProfilesHoldTaresSettingsAndEveryDifference) {
+  const auto indoor = profile(false), garage = profile(true);
+  EXPECT_EQ(indoor.viewpoints.horizon_size_m, 30.0);
+  EXPECT_EQ(indoor.viewpoints.lattice_resolution_m, 0.6);
+  EXPECT_EQ(indoor.coverage.coverage_range_m, 7.5);
+  EXPECT_EQ(indoor.frontier_window_m, 60.0);
+  EXPECT_EQ(indoor.subspaces.cell_size_m, 6.0);
+  EXPECT_EQ(garage.viewpoints.horizon_size_m, 48.0);
+  EXPECT_EQ(garage.viewpoints.lattice_resolution_m, 1.2);
+  EXPECT_EQ(garage.coverage.coverage_range_m, 12.0);
+  EXPECT_EQ(garage.subspaces.cell_height_m, 3.5);
+  EXPECT_EQ(garage.frontier_window_m, 96.0);
+  EXPECT_EQ(garage.subspaces.cell_size_m, 48.0 / 5.0);
+  planners::tare::ExplorationConfig over = garage;
+  apply_planner_sections({kConfigs / "tare_indoor.yaml"}, over);
+  expect_same_scene_parameters(over, indoor);
+  over = indoor;
+  apply_planner_sections({kConfigs / "tare_garage.yaml"}, over);
+  expect_same_scene_parameters(over, garage);
+}
+
+// The profile a world gets: by multi_level, or the one it names, or --profile.
+TEST(PlannerConfig, ProfileChoice) {
+  const sim::Scenario mini(std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "mini.yaml", sim::RunConfig{});
+  EXPECT_EQ(planner_profile(mini).filename(), "tare_indoor.yaml");
+  EXPECT_EQ(planner_profile(mini, kConfigs / "tare_garage.yaml"), kConfigs / "tare_garage.yaml");
+  EXPECT_THROW(planner_profile(mini, kConfigs / "absent.yaml"), sim::InputError);
+  const sim::Scenario garage(std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "garage.yaml", sim::RunConfig{});
+  EXPECT_EQ(planner_profile(garage).filename(), "tare_garage.yaml");
+  EXPECT_EQ(load_planner_config(garage, {}, 1).viewpoints.horizon_size_m, 48.0);
+  EXPECT_EQ(load_planner_config(garage, {}, 1, "tare", kConfigs / "tare_indoor.yaml").viewpoints.horizon_size_m, 30.0);
 }
 
 class PlannerConfigErrors : public ::testing::Test {
@@ -57,7 +89,7 @@ class PlannerConfigErrors : public ::testing::Test {
   // The error the file raises, or "" if it loads.
   std::string error_of(const std::string& text, bool allow_oto = false) {
     const auto path = write(text);
-    planners::tare::ExplorationConfig c = scene_defaults(false);
+    planners::tare::ExplorationConfig c = profile(false);
     if (allow_oto) c.oto = oto_all_on();
     try {
       apply_planner_sections({path}, c, allow_oto);
@@ -87,17 +119,17 @@ TEST_F(PlannerConfigErrors, NamesTheKey) {
 
 // Derived values follow what they derive from, unless set.
 TEST_F(PlannerConfigErrors, WindowAndSubspaceCellFollowTheHorizon) {
-  planners::tare::ExplorationConfig c = scene_defaults(false);
+  planners::tare::ExplorationConfig c = profile(false);
   apply_planner_sections({write("planner:\n  viewpoints:\n    horizon_size_m: 40\n")}, c, false);
   EXPECT_EQ(c.frontier_window_m, 80.0);
   EXPECT_EQ(c.subspaces.cell_size_m, 8.0);
-  c = scene_defaults(false);
+  c = profile(false);
   apply_planner_sections({write("planner:\n  viewpoints:\n    horizon_size_m: 40\n"),
                           write("planner:\n  frontier_window_m: 70\n  subspaces:\n    cell_size_m: 5\n")},
                          c, false);
   EXPECT_EQ(c.frontier_window_m, 70.0);
   EXPECT_EQ(c.subspaces.cell_size_m, 5.0);
-  c = scene_defaults(true);
+  c = profile(true);
   apply_planner_sections({}, c, false);
   EXPECT_EQ(c.frontier_window_m, 96.0);
   EXPECT_EQ(c.subspaces.cell_size_m, 48.0 / 5.0);
@@ -132,7 +164,7 @@ TEST(PlannerConfig, OtoDefaultsAndAblations) {
   EXPECT_EQ(o.enclosed.box_size_xy_m, 20.0);
   EXPECT_EQ(o.enclosed.box_height_m, 5.0);
   // configs/oto.yaml writes them out: applied over values changed away, it restores every one.
-  planners::tare::ExplorationConfig written = scene_defaults(false);
+  planners::tare::ExplorationConfig written = profile(false);
   written.oto.evaluation.w_r = written.oto.evaluation.w_l = written.oto.evaluation.w_d = 1.0;
   written.oto.refine.radius_m = written.oto.enclosed.sample_radius_m = 2.0;
   written.oto.enclosed.box_size_xy_m = written.oto.enclosed.box_height_m = 9.0;
@@ -164,7 +196,7 @@ TEST(PlannerConfig, OtoDefaultsAndAblations) {
   const std::vector<std::string> parts{"selective_frontiers", "enclosed_cost", "path_cost", "direction_cost",
                                        "refinement"};
   for (size_t k = 0; k < parts.size(); ++k) {
-    planners::tare::ExplorationConfig no = scene_defaults(false), only = scene_defaults(false);
+    planners::tare::ExplorationConfig no = profile(false), only = profile(false);
     no.oto = only.oto = oto_all_on();
     apply_planner_sections({kConfigs / "ablation" / ("no_" + parts[k] + ".yaml")}, no, true);
     apply_planner_sections({kConfigs / "ablation" / ("only_" + parts[k] + ".yaml")}, only, true);
@@ -188,7 +220,7 @@ class BaselineConfig : public PlannerConfigErrors {
   std::string baseline_error(Load load, const std::string& text) {
     const auto path = write(text);
     try {
-      load(mini(), std::vector<std::filesystem::path>{path}, 1);
+      load(mini(), std::vector<std::filesystem::path>{path}, 1, std::filesystem::path{});
     } catch (const sim::InputError& e) {
       EXPECT_EQ(e.file(), path.string());
       return e.key();

@@ -19,7 +19,7 @@ Eigen::AlignedBox3d read_box(const yaml::Section& s) {
 
 WorldSpec load_world_spec(const std::filesystem::path& yaml_path) {
   const yaml::Section root(yaml::load_file(yaml_path), yaml_path.string(), "");
-  root.allow_only({"name", "mesh", "start", "bounds", "multi_level", "route", "regions"});
+  root.allow_only({"name", "mesh", "start", "bounds", "multi_level", "route", "planner_profile", "regions"});
   const std::filesystem::path folder = yaml_path.parent_path();
 
   WorldSpec spec;
@@ -44,6 +44,7 @@ WorldSpec load_world_spec(const std::filesystem::path& yaml_path) {
   if (root.has("route")) {
     spec.route_path = folder / root.string("route");
   }
+  if (root.has("planner_profile")) spec.planner_profile = folder / root.string("planner_profile");
   if (root.has("regions")) {
     for (const auto& r : root.list_of_maps("regions")) {
       r.allow_only({"name", "min_m", "max_m"});

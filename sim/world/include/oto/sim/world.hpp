@@ -25,6 +25,7 @@ struct WorldSpec {
   Eigen::AlignedBox3d bounds_W;       // exploration bounds
   bool multi_level = false;
   std::filesystem::path route_path;   // scripted route (empty if none)
+  std::filesystem::path planner_profile;  // the planner's profile YAML (empty: by multi_level)
   std::vector<WorldRegion> regions;
 };
 

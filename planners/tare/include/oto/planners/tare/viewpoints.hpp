@@ -36,7 +36,7 @@ struct ViewpointConfig {
 
 struct Viewpoint {
   size_t floor_cell = 0;
-  Eigen::Vector3d base_W;      // vehicle base on the floor
+  Eigen::Vector3d base_W = Eigen::Vector3d::Zero();      // vehicle base on the floor
   double path_distance_m = 0;  // from the robot over traversable cells (c_l)
   std::vector<int> targets;    // indices into the target list
   double gain = 0;             // summed target weights
@@ -48,7 +48,7 @@ struct Viewpoint {
 // A reachable lattice candidate, gain or not (the nodes of the viewpoint graph).
 struct LatticeNode {
   size_t floor_cell = 0;
-  Eigen::Vector3d base_W;
+  Eigen::Vector3d base_W = Eigen::Vector3d::Zero();
   int i = 0, j = 0;  // lattice coordinates relative to the horizon centre
 };
 
