@@ -36,7 +36,7 @@ struct ViewpointConfig {
 
 struct Viewpoint {
   size_t floor_cell = 0;
-  Eigen::Vector3d base_W = Eigen::Vector3d::Zero();      // vehicle base on the floor
+  Eigen::Vector3d base_W = Eigen::Vector3d::Zero();  // vehicle base on the floor
   double path_distance_m = 0;  // from the robot over traversable cells (c_l)
   std::vector<int> targets;    // indices into the target list
   double gain = 0;             // summed target weights
