@@ -131,6 +131,45 @@ std::vector<std::string> split(const std::string& flag, const std::string& text)
   }
 }
 
+// An option of a bench run (oto_bench [run]); false if flag is none.
+template <class Value>
+bool parse_run_option(const std::string& flag, Value&& value, Args& a) {
+  if (flag == "--worlds") {
+    a.worlds = value();
+  } else if (flag == "--methods") {
+    a.methods = value();
+  } else if (flag == "--trials") {
+    a.trials = static_cast<int>(parse_int(flag, value(), 1));
+  } else if (flag == "--jobs") {
+    a.jobs = static_cast<int>(parse_int(flag, value(), 1));
+  } else if (flag == "--seed-base") {
+    a.seed_base = static_cast<uint64_t>(parse_int(flag, value(), 0));
+  } else if (flag == "--cap-factor") {
+    a.cap_factor = parse_positive(flag, value());
+  } else if (flag == "--shard") {
+    a.shard = parse_shard(value());
+  } else if (flag == "--resume") {
+    a.resume = true;
+  } else if (flag == "--config") {
+    a.configs.push_back(value());
+  } else if (flag == "--caps-from") {
+    a.caps_from.emplace_back(value());
+  } else if (flag == "--oto-explore") {
+    a.oto_explore = value();
+  } else if (flag == "--renders") {
+    a.renders = parse_renders(value());
+  } else if (flag == "--no-render") {
+    a.renders = Renders::kNone;
+  } else if (flag == "--cache-dir") {
+    a.explore_args.insert(a.explore_args.end(), {"--cache-dir", fs::absolute(value()).string()});
+  } else if (flag == "--explore-arg") {
+    a.explore_args.push_back(value());
+  } else {
+    return false;
+  }
+  return true;
+}
+
 Args parse(int argc, char** argv) {
   Args a;
   if (argc < 2) throw UsageError("no arguments (oto_bench --help shows the usage)");
@@ -194,39 +233,7 @@ Args parse(int argc, char** argv) {
       throw UsageError("unknown argument '" + flag + "' for 'oto_bench " + a.command + "'");
     }
     // Options of a bench run.
-    if (flag == "--worlds") {
-      a.worlds = value();
-    } else if (flag == "--methods") {
-      a.methods = value();
-    } else if (flag == "--trials") {
-      a.trials = static_cast<int>(parse_int(flag, value(), 1));
-    } else if (flag == "--jobs") {
-      a.jobs = static_cast<int>(parse_int(flag, value(), 1));
-    } else if (flag == "--seed-base") {
-      a.seed_base = static_cast<uint64_t>(parse_int(flag, value(), 0));
-    } else if (flag == "--cap-factor") {
-      a.cap_factor = parse_positive(flag, value());
-    } else if (flag == "--shard") {
-      a.shard = parse_shard(value());
-    } else if (flag == "--resume") {
-      a.resume = true;
-    } else if (flag == "--config") {
-      a.configs.push_back(value());
-    } else if (flag == "--caps-from") {
-      a.caps_from.emplace_back(value());
-    } else if (flag == "--oto-explore") {
-      a.oto_explore = value();
-    } else if (flag == "--renders") {
-      a.renders = parse_renders(value());
-    } else if (flag == "--no-render") {
-      a.renders = Renders::kNone;
-    } else if (flag == "--cache-dir") {
-      a.explore_args.insert(a.explore_args.end(), {"--cache-dir", fs::absolute(value()).string()});
-    } else if (flag == "--explore-arg") {
-      a.explore_args.push_back(value());
-    } else {
-      throw UsageError("unknown argument '" + flag + "'");
-    }
+    if (!parse_run_option(flag, value, a)) throw UsageError("unknown argument '" + flag + "'");
   }
   if (a.out.empty()) throw UsageError("--out is required");
   if (a.command == "check" && a.baseline.empty()) throw UsageError("--baseline is required");
