@@ -52,23 +52,15 @@ bool sees(const perception::OccupancyMap& map, const Eigen::Vector3d& eye_W,
   return SensorCone(range_m, config).sees(map, eye_W, p_W);
 }
 
-LocalViewpoints build_viewpoints(const perception::TraversabilityMap& trav,
-                                 const SurfaceCoverage& coverage,
-                                 const std::vector<size_t>& frontier_cells,
-                                 const perception::DistanceField& robot_field,
-                                 const Eigen::Vector3d& robot_base_W, const ViewpointConfig& config,
-                                 perception::BlockedSightCache* blocked) {
-  config.validate();
-  const perception::OccupancyMap& map = trav.map();
-  LocalViewpoints out;
-  const double half = 0.5 * config.horizon_size_m;
-  const Eigen::Vector3d extent(half, half, config.horizon_half_height_m + 2.5);
-  out.horizon_W = Eigen::AlignedBox3d(robot_base_W - extent, robot_base_W + extent);
-  out.targets =
-      collect_targets(map, coverage, frontier_cells, out.horizon_W, config.target_block_cells);
+namespace {
 
-  // Lattice candidates, aligned to multiples of the resolution in W so they
-  // do not drift with the robot.
+// Lattice candidates, aligned to multiples of the resolution in W so they do
+// not drift with the robot; every reachable point joins out.lattice.
+std::vector<Viewpoint> lattice_candidates(const perception::TraversabilityMap& trav,
+                                          const perception::DistanceField& robot_field,
+                                          const Eigen::Vector3d& robot_base_W, const ViewpointConfig& config,
+                                          LocalViewpoints& out) {
+  const double half = 0.5 * config.horizon_size_m;
   const double res = config.lattice_resolution_m;
   const int n = static_cast<int>(std::floor(half / res));
   const double x0 = std::round(robot_base_W.x() / res) * res,
@@ -97,10 +89,15 @@ LocalViewpoints build_viewpoints(const perception::TraversabilityMap& trav,
       candidates.push_back(std::move(v));
     }
   out.lattice_half = n;
-  out.num_candidates = candidates.size();
+  return candidates;
+}
 
-  // Visibility: bucket candidates by coverage-range cells, test each target
-  // against the candidates in the neighbouring buckets only.
+// Each candidate's targets and gain. Candidates are bucketed by
+// coverage-range cells and each target is tested against the candidates in
+// the neighbouring buckets only.
+void add_visible_targets(const perception::OccupancyMap& map, const SurfaceCoverage& coverage,
+                         const ViewpointConfig& config, const std::vector<TargetBlock>& targets,
+                         perception::BlockedSightCache* blocked, std::vector<Viewpoint>& candidates) {
   const double range = coverage.coverage_range_m();
   auto bucket = [&](const Eigen::Vector3d& p) {
     return std::make_pair(static_cast<int64_t>(std::floor(p.x() / range)),
@@ -129,23 +126,42 @@ LocalViewpoints build_viewpoints(const perception::TraversabilityMap& trav,
     if (b && blocked) blocked->note(v.floor_cell, target.cell, *b);
     return !b;
   };
-  for (int t = 0; t < static_cast<int>(out.targets.size()); ++t) {
-    const auto [bx, by] = bucket(out.targets[t].position_W);
+  for (int t = 0; t < static_cast<int>(targets.size()); ++t) {
+    const auto [bx, by] = bucket(targets[t].position_W);
     for (int64_t dy = -1; dy <= 1; ++dy)
       for (int64_t dx = -1; dx <= 1; ++dx) {
         const auto it = buckets.find({bx + dx, by + dy});
         if (it == buckets.end()) continue;
         for (int c : it->second) {
           Viewpoint& v = candidates[c];
-          if (!cone.covers(v.base_W + eye, out.targets[t].position_W) ||
-              !in_sight(v, out.targets[t]))
-            continue;
+          if (!cone.covers(v.base_W + eye, targets[t].position_W) || !in_sight(v, targets[t])) continue;
           v.targets.push_back(t);
-          v.gain += out.targets[t].weight;
+          v.gain += targets[t].weight;
         }
       }
   }
   if (blocked) blocked->next_cycle();
+}
+
+}  // namespace
+
+LocalViewpoints build_viewpoints(const perception::TraversabilityMap& trav,
+                                 const SurfaceCoverage& coverage,
+                                 const std::vector<size_t>& frontier_cells,
+                                 const perception::DistanceField& robot_field,
+                                 const Eigen::Vector3d& robot_base_W, const ViewpointConfig& config,
+                                 perception::BlockedSightCache* blocked) {
+  config.validate();
+  const perception::OccupancyMap& map = trav.map();
+  LocalViewpoints out;
+  const double half = 0.5 * config.horizon_size_m;
+  const Eigen::Vector3d extent(half, half, config.horizon_half_height_m + 2.5);
+  out.horizon_W = Eigen::AlignedBox3d(robot_base_W - extent, robot_base_W + extent);
+  out.targets =
+      collect_targets(map, coverage, frontier_cells, out.horizon_W, config.target_block_cells);
+  std::vector<Viewpoint> candidates = lattice_candidates(trav, robot_field, robot_base_W, config, out);
+  out.num_candidates = candidates.size();
+  add_visible_targets(map, coverage, config, out.targets, blocked, candidates);
   for (auto& v : candidates)
     if (!v.targets.empty()) {
       std::sort(v.targets.begin(), v.targets.end());
