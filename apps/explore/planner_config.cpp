@@ -20,6 +20,20 @@ void read_section(const Section& s, planners::tare::ExplorationConfig& c) {
   sim::yaml::validate_in(s, c);
 }
 
+// Reads the `planner: NAME:` sections of the files into c, in order;
+// check(s, c) runs on each before c.validate().
+template <class Config, class Check>
+void read_method_sections(const std::vector<std::filesystem::path>& files, const char* name, Config& c, Check check) {
+  for (const auto& file : files) {
+    const Section root(sim::yaml::load_file(file), file.string(), "");
+    if (!root.has("planner") || !root.section("planner").has(name)) continue;
+    const Section s = root.section("planner").section(name);
+    sim::yaml::read_fields(s, c);
+    check(s, c);
+    sim::yaml::validate_in(s, c);
+  }
+}
+
 // The baselines share the TARE planner's map and traversability (the same
 // resolution, clearances and footprint) and take the sensor from the run.
 template <class Config>
@@ -35,16 +49,11 @@ Config baseline_config(const sim::Scenario& scenario, const std::vector<std::fil
   c.gain.min_range_m = lidar.min_range_m;
   c.gain.range_m = std::min(c.gain.range_m, lidar.max_range_m);
   c.seed = seed;
-  for (const auto& file : files) {
-    const Section root(sim::yaml::load_file(file), file.string(), "");
-    if (!root.has("planner") || !root.section("planner").has(section)) continue;
-    const Section s = root.section("planner").section(section);
-    sim::yaml::read_fields(s, c);
-    // gain_range_m is checked here, against the sensor.
-    if (!(c.gain.range_m > c.gain.min_range_m && c.gain.range_m <= lidar.max_range_m))
+  // gain_range_m is checked here, against the sensor.
+  read_method_sections(files, section, c, [&](const Section& s, const Config& read) {
+    if (!(read.gain.range_m > read.gain.min_range_m && read.gain.range_m <= lidar.max_range_m))
       s.fail("gain_range_m", "must be in (the LiDAR's min range, its max_range_m]");
-    sim::yaml::validate_in(s, c);
-  }
+  });
   c.validate();
   return c;
 }
@@ -59,13 +68,7 @@ planners::nearest_frontier::NearestFrontierPlanner::Config load_nearest_frontier
   c.map = shared.map;
   c.traversability = shared.traversability;
   c.sensor_height_m = shared.viewpoints.sensor_height_m;
-  for (const auto& file : files) {
-    const Section root(sim::yaml::load_file(file), file.string(), "");
-    if (!root.has("planner") || !root.section("planner").has("nearest_frontier")) continue;
-    const Section s = root.section("planner").section("nearest_frontier");
-    sim::yaml::read_fields(s, c);
-    sim::yaml::validate_in(s, c);
-  }
+  read_method_sections(files, "nearest_frontier", c, [](const Section&, const auto&) {});
   c.validate();
   return c;
 }
