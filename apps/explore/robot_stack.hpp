@@ -33,10 +33,7 @@ class RobotStack : public sim::Robot {
   RobotStack(std::unique_ptr<planners::Planner> planner, const nav::PathFollower::Config& follower)
       : planner_(std::move(planner)), follower_(follower) {}
 
-  void on_scan(const Scan& scan, const Odometry& odom) override {
-    planner_->add_scan(scan);
-    motion_refused_ = motion_refused_ || odom.contact;
-  }
+  void on_scan(const Scan& scan, const Odometry&) override { planner_->add_scan(scan); }
 
   sim::RobotStatus plan(double t_s, const Odometry& odom) override {
     release_due_goal(t_s, odom);
@@ -67,6 +64,7 @@ class RobotStack : public sim::Robot {
 
   VelocityCommand control(double t_s, const Odometry& odom, double dt_s) override {
     release_due_goal(t_s, odom);
+    motion_refused_ = motion_refused_ || odom.contact;  // the last step's, seen every step
     const VelocityCommand command = follower_.step(odom, dt_s);
     goal_reached_ = goal_reached_ || follower_.arrived();
     return command;
