@@ -40,7 +40,13 @@ cmp "$T/whole/table.csv" "$T/merged/table.csv" && echo "ok   2 shards merged: sa
 # SIGTERM after the first trial: forwarded, waited for, exit non-zero, finished trials kept.
 "$BENCH" "${COMMON[@]}" --jobs 2 --out "$T/killed" > "$T/killed.log" 2>&1 &
 pid=$!
-for _ in $(seq 1 600); do compgen -G "$T/killed/mini/*/seed-*/summary.json" > /dev/null && break; sleep 0.2; done
+# Wait for a finished trial and then for a trial that is running (both first
+# trials may end together, and the next ones take a moment to start).
+for _ in $(seq 1 600); do
+  compgen -G "$T/killed/mini/*/seed-*/summary.json" > /dev/null &&
+    pgrep -f -- "--out $T/killed/" > /dev/null && break
+  sleep 0.1
+done
 kill -TERM "$pid"
 wait "$pid"; rc=$?
 [[ $rc -ne 0 ]] && echo "ok   SIGTERM: exit $rc" || fail "SIGTERM: exit 0"
