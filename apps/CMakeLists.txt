@@ -1,8 +1,24 @@
 # The programs: the only place where the simulator, the robot side and I/O meet.
 
-# Helpers every program shares (usage errors, seeds, the cache folder).
-add_library(oto_app_common INTERFACE)
-target_include_directories(oto_app_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
+# Helpers every program shares: the command line (CLI11), usage errors, the
+# cache folder, and the build's identity, regenerated at every build so that
+# --version and run.json name the commit actually built.
+set(OTO_BUILD_INFO_CPP ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
+set(OTO_LIBRARY_VERSIONS
+  "Eigen=${Eigen3_VERSION}" "OctoMap=${octomap_VERSION}" "PCL=${PCL_VERSION}" "Embree=${embree_VERSION}"
+  "assimp=${assimp_VERSION}" "yaml-cpp=${yaml-cpp_VERSION}" "OSMesa=${OSMESA_VERSION}" "libpng=${PNG_VERSION_STRING}"
+  "CLI11=${CLI11_VERSION}" "nlohmann_json=${nlohmann_json_VERSION}")
+list(JOIN OTO_LIBRARY_VERSIONS "|" OTO_LIBRARY_VERSIONS)  # one command-line word
+add_custom_target(oto_build_info_gen
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT_FILE=${OTO_BUILD_INFO_CPP}
+          -DPROJECT_VERSION=${PROJECT_VERSION} "-DLIBRARIES=${OTO_LIBRARY_VERSIONS}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${OTO_BUILD_INFO_CPP}
+  COMMENT "Build info (commit, libraries)" VERBATIM)
+add_library(oto_app_common STATIC common/src/cli.cpp ${OTO_BUILD_INFO_CPP})
+add_dependencies(oto_app_common oto_build_info_gen)
+target_include_directories(oto_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
+target_link_libraries(oto_app_common PUBLIC CLI11::CLI11 PRIVATE oto_warnings)
 
 # The robot's software as the simulator runs it: a planner and navigation.
 add_library(oto_robot_stack INTERFACE)
@@ -47,6 +63,6 @@ add_dependencies(oto_bench oto_explore)
 add_executable(oto_groundtruth tools/oto_groundtruth.cpp)
 target_link_libraries(oto_groundtruth PRIVATE oto_sim oto_app_common oto_warnings)
 add_executable(oto_worldgen tools/oto_worldgen.cpp)
-target_link_libraries(oto_worldgen PRIVATE oto_worldgen_lib oto_warnings)
+target_link_libraries(oto_worldgen PRIVATE oto_worldgen_lib oto_app_common oto_warnings)
 add_executable(oto_tsp tools/oto_tsp.cpp)
-target_link_libraries(oto_tsp PRIVATE oto_atsp oto_warnings)
+target_link_libraries(oto_tsp PRIVATE oto_atsp oto_app_common oto_warnings)

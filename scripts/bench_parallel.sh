@@ -9,6 +9,8 @@
 # On several machines: PARALLEL_HOSTS=host1,host2 (ssh logins; the repository
 # and OUT at the same paths on each, e.g. NFS), e.g. SHARDS = 2 x hosts.
 # GNU parallel: apt-get install parallel.
+source "$(dirname "$0")/lib/help.sh"
+print_help_if_asked "$@"
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [[ $# -lt 4 ]]; then

@@ -30,6 +30,7 @@
 #SBATCH --mem-per-cpu=4G
 #SBATCH --time=24:00:00
 #SBATCH --output=slurm-oto_bench-%A_%a.out
+[[ -z ${SLURM_JOB_ID:-} ]] && source "$(dirname "$0")/lib/help.sh" && print_help_if_asked "$@"
 set -euo pipefail
 if [[ $# -lt 4 ]]; then
   echo "usage: sbatch --array=1-N scripts/bench_slurm.sbatch OUT WORLDS METHODS TRIALS [OTO_BENCH_ARGS...]" >&2

@@ -13,6 +13,8 @@
 # summaries, thinned per-trial files and runs.md go to OUT_DIR/oracle/.
 # Run `oto_bench report` on BENCH_DIR first (with --oracle-from
 # ORACLE_BENCH_DIR if there is one). A README.md already in OUT_DIR is kept.
+source "$(dirname "$0")/lib/help.sh"
+print_help_if_asked "$@"
 set -euo pipefail
 if [[ $# -lt 2 || $# -gt 3 ]]; then
   echo "usage: scripts/collect_results.sh BENCH_DIR OUT_DIR [ORACLE_BENCH_DIR]" >&2

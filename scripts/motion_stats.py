@@ -11,6 +11,7 @@ A sample interval counts as driving when the base moved faster than
 than 0.1 rad/s, else as standing. Only samples up to the trial's
 exploration_time_s count. Distances here add up the 10 Hz steps, a little
 more than the simulator's distance_m (which counts steps of >= 0.2 m)."""
+import argparse
 import csv
 import json
 import math
@@ -54,15 +55,20 @@ def trial_stats(trajectory, end_s):
     }
 
 
+def seed_range(text):
+    try:
+        a, b = (int(x) for x in text.split("-"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected A-B, e.g. 1-5, got '{text}'")
+    return (a, b)
+
+
 def main():
-    args = sys.argv[1:]
-    if not args or args[0].startswith("-"):
-        sys.exit(__doc__)
-    out = pathlib.Path(args[0])
-    seeds = None
-    if "--seeds" in args:
-        a, b = args[args.index("--seeds") + 1].split("-")
-        seeds = (int(a), int(b))
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out", type=pathlib.Path, metavar="DIR", help="a bench folder")
+    ap.add_argument("--seeds", type=seed_range, metavar="A-B", help="only seeds A to B")
+    args = ap.parse_args()
+    out, seeds = args.out, args.seeds
     rows = {}
     for summary in sorted(out.glob("*/*/seed-*/summary.json")):
         trajectory = summary.with_name("trajectory.csv")

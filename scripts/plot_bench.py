@@ -20,15 +20,20 @@ import csv
 import pathlib
 import sys
 
-try:
-    import matplotlib
+plt = np = None  # imported in main(), after the arguments (--help needs no matplotlib)
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    import numpy as np
-except ImportError as e:
-    print(f"plot_bench.py: {e} (apt-get install python3-matplotlib)", file=sys.stderr)
-    sys.exit(3)
+
+def import_plotting():
+    global plt, np
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        import numpy as np
+    except ImportError as e:
+        print(f"plot_bench.py: {e} (apt-get install python3-matplotlib)", file=sys.stderr)
+        sys.exit(3)
 
 PAPER_ORDER = {"maze": 0, "indoor": 1, "garage": 2}
 
@@ -212,6 +217,7 @@ def main():
     ap.add_argument("--paper", type=pathlib.Path)
     ap.add_argument("--oracle-from", type=pathlib.Path)
     args = ap.parse_args()
+    import_plotting()
     if not (args.out / "trials.csv").exists():
         sys.exit(f"plot_bench.py: {args.out}/trials.csv not found (run oto_bench report first)")
     paper = {}

@@ -5,6 +5,8 @@
 # time more than 10 % above the baseline. Expects a built tree (scripts/test.sh).
 #   scripts/regression.sh [BUILD_DIR]        check
 #   scripts/regression.sh [BUILD_DIR] --update   rewrite the baseline from a fresh run
+source "$(dirname "$0")/lib/help.sh"
+print_help_if_asked "$@"
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build="${1:-build}"

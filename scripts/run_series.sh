@@ -5,6 +5,8 @@
 # VARIANT is tare, oto, or oto:<ablation> for configs/ablation/<ablation>.yaml.
 # Until the benchmark harness (oto_bench) lands, this is how the OTO-vs-TARE
 # and ablation tables are produced; scripts/summarize_runs.py makes the tables.
+source "$(dirname "$0")/lib/help.sh"
+print_help_if_asked "$@"
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT="$1"; WORLDS="$2"; SEEDS="$3"; shift 3

@@ -3,6 +3,8 @@
 # idempotent) and builds Release into build/.
 #   scripts/setup.sh [--build-dir DIR] [--sanitize] [--target TARGET] [--no-build]
 # --target builds that CMake target only (e.g. oto_gtest_programs) instead of all.
+source "$(dirname "$0")/lib/help.sh"
+print_help_if_asked "$@"
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -23,7 +25,7 @@ done
 PACKAGES=(
   cmake make g++ pkg-config
   libeigen3-dev libembree-dev libassimp-dev liboctomap-dev libpcl-dev
-  libosmesa6-dev libyaml-cpp-dev libpng-dev
+  libosmesa6-dev libyaml-cpp-dev libpng-dev libcli11-dev nlohmann-json3-dev libssl-dev
   libgtest-dev libbenchmark-dev
   assimp-testmodels
   python3-matplotlib

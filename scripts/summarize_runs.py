@@ -5,6 +5,7 @@ planning medians; then each variant's distance and time relative to a
 reference variant (default tare). --seeds A-B keeps seeds A..B only (the
 seeds 1-5 of the OTO issue out of a 10-seed bench).
   scripts/summarize_runs.py OUT [--reference tare] [--seeds A-B]"""
+import argparse
 import json
 import pathlib
 import statistics
@@ -27,24 +28,19 @@ def fmt(v, d=0):
 
 
 def main():
-    args = sys.argv[1:]
-    if not args:
-        sys.exit(__doc__)
-    ref = "tare"
-    if "--reference" in args:
-        i = args.index("--reference")
-        ref = args[i + 1]
-        del args[i:i + 2]
-    seeds = None
-    if "--seeds" in args:
-        i = args.index("--seeds")
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out", metavar="OUT", help="a run series folder")
+    ap.add_argument("--reference", default="tare", help="the variant the others are compared with")
+    ap.add_argument("--seeds", metavar="A-B", help="only seeds A to B")
+    args = ap.parse_args()
+    ref, seeds = args.reference, None
+    if args.seeds:
         try:
-            lo, hi = (int(x) for x in args[i + 1].split("-"))
-        except (IndexError, ValueError):
+            seeds = tuple(int(x) for x in args.seeds.split("-"))
+            assert len(seeds) == 2
+        except (ValueError, AssertionError):
             sys.exit("summarize_runs.py: --seeds wants A-B, e.g. 1-5")
-        seeds = (lo, hi)
-        del args[i:i + 2]
-    runs = load(args[0], seeds)
+    runs = load(args.out, seeds)
     print("| world | variant | n | time s mean (min–max) | distance m mean (min–max) | coverage min | collisions | status | planner ms median | frontier update ms median | full detector ms median |")
     print("|---|---|---|---|---|---|---|---|---|---|---|")
     for world, variants in runs.items():

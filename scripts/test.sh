@@ -6,6 +6,8 @@
 #   scripts/test.sh --sanitize --unit   the same build, gtest programs only (labels unit and
 #                                       scenario: planner, simulator and mini closed-loop tests;
 #                                       not the cli_* tests, so the apps are not built). CI runs this.
+source "$(dirname "$0")/lib/help.sh"
+print_help_if_asked "$@"
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

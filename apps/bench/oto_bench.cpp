@@ -14,11 +14,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <iostream>
 #include <map>
 #include <optional>
 #include <string>
@@ -33,6 +33,7 @@
 #include "bench_runlog.hpp"
 #include "bench_spec.hpp"
 #include "oto/apps/app_common.hpp"
+#include "oto/apps/cli.hpp"
 
 #ifndef OTO_SOURCE_DIR
 #define OTO_SOURCE_DIR "."
@@ -44,19 +45,10 @@ using namespace oto;
 using namespace oto::bench;
 using apps::UsageError;
 
-const char* kUsage =
-    "usage: oto_bench --worlds W,... --methods M,... --trials N --out DIR [--jobs N] [--resume]\n"
-    "                 [--shard K/N] [--cap-factor F] [--caps-from DIR]... [--config FILE.yaml]...\n"
-    "                 [--oto-explore PATH] [--seed-base S] [--renders first|all|none] [--no-render]\n"
-    "                 [--cache-dir DIR] [--explore-arg ARG]... [--no-plots] [--repo DIR]\n"
-    "       oto_bench merge --out DIR SHARD_DIR... [--no-plots] [--repo DIR]\n"
-    "       oto_bench report --out DIR [--oracle-from DIR] [--no-plots] [--repo DIR]\n"
-    "       oto_bench baseline --out DIR > FILE.json\n"
-    "       oto_bench check --out DIR --baseline FILE.json [--min-coverage C] [--tolerance T]\n"
-    "worlds: names (worlds/NAME.yaml) or paths; methods: any oto_explore accepts, or\n"
-    "method:NAME for --method method --config configs/NAME.yaml (or configs/ablation/NAME.yaml)\n"
-    "renders: PNGs of each world and method's first seed (the figures' ones, default), every\n"
-    "trial's, or none (--no-render)\n";
+const char* kFooter =
+    "Worlds are names (worlds/NAME.yaml) or paths; methods are any that oto_explore --list-methods names, or\n"
+    "method:NAME for --method method --config configs/NAME.yaml (or configs/ablation/NAME.yaml).\n"
+    "Without a command, oto_bench runs a bench (oto_bench run --help shows its options).\n";
 
 struct Args {
   std::string command = "run";
@@ -74,33 +66,6 @@ struct Args {
   std::string command_line;  // for DIR/runs.md
   CheckLimits limits;
 };
-
-long long parse_int(const std::string& flag, const std::string& text, long long min) {
-  size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || v < min)
-    throw UsageError(flag + ": expected an integer >= " + std::to_string(min) + ", got '" + text +
-                     "'");
-  return v;
-}
-
-double parse_positive(const std::string& flag, const std::string& text) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !(v > 0) || v > 1e6)
-    throw UsageError(flag + ": expected a positive number, got '" + text + "'");
-  return v;
-}
 
 Shard parse_shard(const std::string& text) {
   const size_t slash = text.find('/');
@@ -131,114 +96,110 @@ std::vector<std::string> split(const std::string& flag, const std::string& text)
   }
 }
 
-// An option of a bench run (oto_bench [run]); false if flag is none.
-template <class Value>
-bool parse_run_option(const std::string& flag, Value&& value, Args& a) {
-  if (flag == "--worlds") {
-    a.worlds = value();
-  } else if (flag == "--methods") {
-    a.methods = value();
-  } else if (flag == "--trials") {
-    a.trials = static_cast<int>(parse_int(flag, value(), 1));
-  } else if (flag == "--jobs") {
-    a.jobs = static_cast<int>(parse_int(flag, value(), 1));
-  } else if (flag == "--seed-base") {
-    a.seed_base = static_cast<uint64_t>(parse_int(flag, value(), 0));
-  } else if (flag == "--cap-factor") {
-    a.cap_factor = parse_positive(flag, value());
-  } else if (flag == "--shard") {
-    a.shard = parse_shard(value());
-  } else if (flag == "--resume") {
-    a.resume = true;
-  } else if (flag == "--config") {
-    a.configs.push_back(value());
-  } else if (flag == "--caps-from") {
-    a.caps_from.emplace_back(value());
-  } else if (flag == "--oto-explore") {
-    a.oto_explore = value();
-  } else if (flag == "--renders") {
-    a.renders = parse_renders(value());
-  } else if (flag == "--no-render") {
-    a.renders = Renders::kNone;
-  } else if (flag == "--cache-dir") {
-    a.explore_args.insert(a.explore_args.end(), {"--cache-dir", fs::absolute(value()).string()});
-  } else if (flag == "--explore-arg") {
-    a.explore_args.push_back(value());
-  } else {
-    return false;
-  }
-  return true;
+// An option that may be absent (a resumed bench then keeps its manifest's value).
+template <class T>
+CLI::Option* add_optional(CLI::App& app, const std::string& flag, std::optional<T>& target,
+                          const std::string& help) {
+  return app.add_option_function<T>(flag, [&target](const T& v) { target = v; }, help);
 }
 
-Args parse(int argc, char** argv) {
+// The options of a bench run.
+struct RunStrings {
+  std::string shard, renders;
+  std::vector<fs::path> configs;
+  fs::path cache_dir;
+  bool no_render = false;
+};
+
+void add_run_options(CLI::App& run, Args& a, RunStrings& raw) {
+  add_optional(run, "--worlds", a.worlds, "Worlds, comma-separated");
+  add_optional(run, "--methods", a.methods, "Methods, comma-separated");
+  add_optional(run, "--trials", a.trials, "Seeds per world and method")->check(CLI::Range(1, 100000));
+  run.add_option("--jobs", a.jobs, "Trials at a time")->check(CLI::Range(1, 256))->capture_default_str();
+  run.add_flag("--resume", a.resume, "Continue a bench in --out (its bench.json gives what is not on the command line)");
+  add_optional(run, "--seed-base", a.seed_base, "The first trial's seed (then +1 per trial)");
+  add_optional(run, "--cap-factor", a.cap_factor,
+               "Each baseline trial's time limit: this factor times the world's longest oto trial")
+      ->check(apps::positive_number());
+  run.add_option("--shard", raw.shard, "Run the K-th of N equal parts of the trials")->type_name("K/N");
+  run.add_option("--caps-from", a.caps_from, "Take the time limits from an earlier bench folder")
+      ->type_name("DIR")->allow_extra_args(false)->take_all();
+  apps::add_config_option(run, raw.configs);
+  run.add_option("--oto-explore", a.oto_explore, "The oto_explore to run (default: the one beside oto_bench)");
+  run.add_option("--renders", raw.renders,
+                 "PNGs of each world and method's first seed (first, the default), every trial's (all) or none");
+  run.add_flag("--no-render", raw.no_render, "The same as --renders none");
+  apps::add_cache_dir_option(run, raw.cache_dir);
+  run.add_option("--explore-arg", a.explore_args, "An argument passed on to every oto_explore; repeatable")
+      ->type_name("ARG")->allow_extra_args(false)->take_all();
+}
+
+// CLI11 reads a value that starts with '-' as an option: `--explore-arg X` becomes `--explore-arg=X`.
+std::vector<std::string> joined_explore_args(int argc, char** argv) {
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word == "--explore-arg" && i + 1 < argc)
+      args.push_back(word + "=" + argv[++i]);
+    else
+      args.push_back(word);
+  }
+  return args;
+}
+
+// The command line; nothing when --help or --version ended the program.
+std::optional<Args> parse(int argc, char** argv, int& exit_code) {
   Args a;
-  if (argc < 2) throw UsageError("no arguments (oto_bench --help shows the usage)");
-  int i = 1;
-  if (argc > 1) {
-    const std::string first = argv[1];
-    if (first == "run" || first == "merge" || first == "report" || first == "baseline" ||
-        first == "check") {
-      a.command = first;
-      i = 2;
-    }
+  RunStrings raw;
+  auto app = apps::make_command_line(
+      "oto_bench", "The benchmark harness: runs trials (world x method x seed) as oto_explore processes, several at "
+                   "a time, resumable and shardable, and reports them in the form of the paper's Table II.");
+  app->footer(kFooter);
+  app->require_subcommand(0, 1);
+  CLI::App* run = app->add_subcommand("run", "Run a bench into --out (the default command)");
+  CLI::App* merge = app->add_subcommand("merge", "Merge shard folders into --out, then report");
+  CLI::App* report = app->add_subcommand("report", "Write the report of the bench in --out again");
+  CLI::App* baseline = app->add_subcommand("baseline", "Print the bench in --out as a regression baseline (JSON)");
+  CLI::App* check = app->add_subcommand("check", "Compare the bench in --out with a baseline");
+  add_run_options(*run, a, raw);
+  for (CLI::App* sub : {run, merge, report, baseline, check}) {
+    apps::add_out_option(*sub, a.out, "The bench folder")->required();
+    sub->add_option("--repo", a.repo, "The repository (worlds/, configs/, scripts/)")->type_name("DIR")
+        ->capture_default_str();
   }
-  const bool run = a.command == "run";
-  for (; i < argc; ++i) {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(flag + ": missing value");
-      return argv[++i];
-    };
-    auto only = [&](bool allowed) {
-      if (!allowed) throw UsageError(flag + ": not an option of 'oto_bench " + a.command + "'");
-    };
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
-    // Options of every command.
-    if (flag == "--out") {
-      a.out = value();
-      continue;
-    }
-    if (flag == "--repo") {
-      a.repo = value();
-      continue;
-    }
-    if (flag == "--no-plots") {
-      only(run || a.command == "merge" || a.command == "report");
-      a.plots = false;
-      continue;
-    }
-    if (flag == "--oracle-from") {
-      only(a.command == "report");
-      a.oracle_from = value();
-      continue;
-    }
-    if (flag == "--baseline" || flag == "--min-coverage" || flag == "--tolerance") {
-      only(a.command == "check");
-      if (flag == "--baseline")
-        a.baseline = value();
-      else if (flag == "--min-coverage")
-        a.limits.min_coverage = parse_positive(flag, value());
-      else
-        a.limits.tolerance = parse_positive(flag, value());
-      continue;
-    }
-    if (!run) {
-      if (a.command == "merge" && flag.rfind("--", 0) != 0) {
-        a.shards.emplace_back(flag);
-        continue;
-      }
-      throw UsageError("unknown argument '" + flag + "' for 'oto_bench " + a.command + "'");
-    }
-    // Options of a bench run.
-    if (!parse_run_option(flag, value, a)) throw UsageError("unknown argument '" + flag + "'");
+  bool no_plots = false;
+  for (CLI::App* sub : {run, merge, report}) sub->add_flag("--no-plots", no_plots, "No figures");
+  merge->add_option("shards", a.shards, "The shard folders")->type_name("SHARD_DIR")->required();
+  report->add_option("--oracle-from", a.oracle_from, "Take the oracle's trials from another bench folder")
+      ->type_name("DIR");
+  check->add_option("--baseline", a.baseline, "The baseline (oto_bench baseline's output)")->type_name("FILE.json")
+      ->required();
+  check->add_option("--min-coverage", a.limits.min_coverage, "The coverage every trial must reach")
+      ->check(apps::positive_number() & CLI::Range(0.0, 1.0));
+  check->add_option("--tolerance", a.limits.tolerance, "Relative tolerance on time and distance")
+      ->check(apps::positive_number());
+
+  std::vector<std::string> args = joined_explore_args(argc, argv);
+  const auto commands = app->get_subcommands([](const CLI::App*) { return true; });
+  const bool named = !args.empty() && std::any_of(commands.begin(), commands.end(),
+                                                  [&](const CLI::App* c) { return c->get_name() == args[0]; });
+  const bool asks = !args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "--version");
+  if (args.empty()) throw UsageError("no arguments");
+  if (!named && !asks) args.insert(args.begin(), "run");
+  if (const auto rc = apps::parse_command_line(*app, args)) {
+    exit_code = *rc;
+    return std::nullopt;
   }
-  if (a.out.empty()) throw UsageError("--out is required");
-  if (a.command == "check" && a.baseline.empty()) throw UsageError("--baseline is required");
-  if (a.jobs > 256) throw UsageError("--jobs: at most 256, got " + std::to_string(a.jobs));
-  if (a.trials && *a.trials > 100000) throw UsageError("--trials: at most 100000");
+  for (CLI::App* sub : {run, merge, report, baseline, check})
+    if (sub->parsed()) a.command = sub->get_name();
+  a.plots = !no_plots;
+  if (!raw.shard.empty()) a.shard = parse_shard(raw.shard);
+  if (!raw.renders.empty()) a.renders = parse_renders(raw.renders);
+  if (raw.no_render) a.renders = Renders::kNone;
+  for (const auto& c : raw.configs) a.configs.push_back(c.string());
+  if (!raw.cache_dir.empty())
+    a.explore_args.insert(a.explore_args.begin(), {"--cache-dir", fs::absolute(raw.cache_dir).string()});
+  a.command_line = apps::command_line_text(argc, argv);
   return a;
 }
 
@@ -406,13 +367,9 @@ int main_body(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return apps::guarded_main<InputError>("oto_bench", "",
-                                        [&] {
-                                          Args a = parse(argc, argv);
-                                          for (int i = 0; i < argc; ++i) {
-                                            if (i > 0) a.command_line += ' ';
-                                            a.command_line += argv[i];
-                                          }
-                                          return main_body(a);
-                                        });
+  return apps::guarded_main<InputError>("oto_bench", [&] {
+    int exit_code = 0;
+    const auto args = parse(argc, argv, exit_code);
+    return args ? main_body(*args) : exit_code;
+  });
 }

@@ -12,10 +12,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <vector>
 
 #include "methods.hpp"
 #include "oto/apps/app_common.hpp"
+#include "oto/apps/cli.hpp"
 #include "oto/sim/errors.hpp"
 #include "oto/sim/regions.hpp"
 #include "oto/sim/render.hpp"
@@ -40,53 +42,53 @@ struct Args {
   bool render = true;
   std::filesystem::path save_map;
   bool measure_full_frontier = false;
+  bool quiet = false;
+  std::string command_line;  // for run.json
 };
-
-const char* kUsage =
-    "usage: oto_explore --world FILE.yaml --out DIR [--replace] [--method route] [--route FILE.csv]\n"
-    "                   [--seed N] [--profile FILE.yaml] [--config FILE.yaml]... [--cache-dir DIR] [--no-render]\n"
-    "                   [--save-map FILE.bt] [--measure-full-frontier]\n"
-    "       oto_explore --list-methods\n"
-    "  --out DIR: a new folder, or (with --replace) the folder of an earlier run, which is replaced\n"
-    "  --profile: the planner's profile (default: the world's planner_profile, else configs/tare_garage.yaml\n"
-    "             for multi-level worlds and configs/tare_indoor.yaml for others)\n"
-    "  --list-methods: one method a line, with what it is and the configuration it reads\n";
 
 void list_methods() {
   for (const auto& m : apps::methods()) std::printf("%-17s %s  [config: %s]\n", m.name.c_str(), m.description.c_str(),
                                                     m.config.c_str());
 }
 
-Args parse(int argc, char** argv) {
+// The command line; nothing when --help, --version or --list-methods ended the program.
+std::optional<Args> parse(int argc, char** argv, int& exit_code) {
   Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw apps::UsageError(flag + ": missing value");
-      return argv[++i];
-    };
-    if (flag == "--world") a.world = value();
-    else if (flag == "--method") a.method = value();
-    else if (flag == "--route") a.route = value();
-    else if (flag == "--seed") a.seed = apps::parse_seed(value());
-    else if (flag == "--out") a.out = value();
-    else if (flag == "--replace") a.replace = true;
-    else if (flag == "--config") a.configs.emplace_back(value());
-    else if (flag == "--profile") a.profile = value();
-    else if (flag == "--cache-dir") a.cache_dir = value();
-    else if (flag == "--no-render") a.render = false;
-    else if (flag == "--save-map") a.save_map = value();
-    else if (flag == "--measure-full-frontier") a.measure_full_frontier = true;
-    else if (flag == "--list-methods") {
+  auto app = apps::make_command_line("oto_explore", "One exploration run on one world, written to a new folder.");
+  app->add_option("--world", a.world, "The world (a world YAML file)")->type_name("FILE.yaml")->required();
+  apps::add_out_option(*app, a.out, "The run's folder: a new one, or (with --replace) an earlier run's")->required();
+  app->add_flag("--replace", a.replace, "Replace the earlier run in --out");
+  app->add_option("--method", a.method, "The exploration method (--list-methods lists them)")->capture_default_str();
+  app->add_option("--route", a.route, "The waypoints of --method route (default: the world's route)")
+      ->type_name("FILE.csv");
+  apps::add_seed_option(*app, a.seed, "The run's seed (sensor noise, sampling)");
+  app->add_option("--profile", a.profile,
+                  "The planner's profile (default: the world's planner_profile, else configs/tare_garage.yaml for "
+                  "multi-level worlds and configs/tare_indoor.yaml for others)")
+      ->type_name("FILE.yaml");
+  apps::add_config_option(*app, a.configs);
+  apps::add_cache_dir_option(*app, a.cache_dir);
+  bool no_render = false;
+  app->add_flag("--no-render", no_render, "No trajectory PNGs");
+  app->add_option("--save-map", a.save_map, "Save the planner's occupancy map (OctoMap) at the end")
+      ->type_name("FILE.bt");
+  app->add_flag("--measure-full-frontier", a.measure_full_frontier,
+                "Also time the full-window frontier detector each cycle (tare, oto)");
+  bool list = false;
+  app->add_flag("--list-methods", list, "One method a line, with what it is and the configuration it reads");
+  apps::add_quiet_option(*app, a.quiet);
+  // --list-methods needs none of the required options.
+  for (int i = 1; i < argc; ++i)
+    if (std::string(argv[i]) == "--list-methods") {
       list_methods();
-      std::exit(0);
-    } else if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else throw apps::UsageError("unknown argument '" + flag + "'");
+      exit_code = 0;
+      return std::nullopt;
+    }
+  if (const auto rc = apps::parse_command_line(*app, argc, argv)) {
+    exit_code = *rc;
+    return std::nullopt;
   }
-  if (a.world.empty()) throw apps::UsageError("--world is required");
-  if (a.out.empty()) throw apps::UsageError("--out is required");
+  a.render = !no_render;
   const apps::Method* method = apps::find_method(a.method);
   if (!method)
     throw apps::UsageError("--method: unknown method '" + a.method + "' (available: " + apps::method_names() + ")");
@@ -97,6 +99,7 @@ Args parse(int argc, char** argv) {
                  a.method.c_str());
     a.measure_full_frontier = false;
   }
+  a.command_line = apps::command_line_text(argc, argv);
   return a;
 }
 
@@ -218,5 +221,9 @@ int run(const Args& args) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return apps::guarded_main<sim::InputError>("oto_explore", kUsage, [&] { return run(parse(argc, argv)); });
+  return apps::guarded_main<sim::InputError>("oto_explore", [&] {
+    int exit_code = 0;
+    const auto args = parse(argc, argv, exit_code);
+    return args ? run(*args) : exit_code;
+  });
 }

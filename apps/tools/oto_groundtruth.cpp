@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "oto/apps/app_common.hpp"
+#include "oto/apps/cli.hpp"
 #include "oto/sim/errors.hpp"
 #include "oto/sim/json_writer.hpp"
 #include "oto/sim/scenario.hpp"
@@ -16,23 +17,16 @@ namespace {
 
 using namespace oto;
 
-const char* kUsage = "usage: oto_groundtruth --world FILE.yaml [--config FILE.yaml]... [--cache-dir DIR]\n";
-
 int run(int argc, char** argv) {
   std::filesystem::path world, cache = apps::default_cache_dir();
   std::vector<std::filesystem::path> configs;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw apps::UsageError(flag + ": missing value");
-      return argv[++i];
-    };
-    if (flag == "--world") world = value();
-    else if (flag == "--config") configs.emplace_back(value());
-    else if (flag == "--cache-dir") cache = value();
-    else throw apps::UsageError("unknown argument '" + flag + "'");
-  }
-  if (world.empty()) throw apps::UsageError("--world is required");
+  auto app = apps::make_command_line("oto_groundtruth",
+                                     "Computes (or loads from the cache) a world's ground truth and prints its size "
+                                     "as JSON.");
+  app->add_option("--world", world, "The world (a world YAML file)")->type_name("FILE.yaml")->required();
+  apps::add_config_option(*app, configs);
+  apps::add_cache_dir_option(*app, cache);
+  if (const auto rc = apps::parse_command_line(*app, argc, argv)) return *rc;
   sim::Scenario scenario(world, sim::load_run_config(configs));
   const sim::GroundTruth& gt = scenario.ground_truth(cache);
   const Eigen::Vector3f size = scenario.mesh().bounds().sizes();
@@ -56,5 +50,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return apps::guarded_main<sim::InputError>("oto_groundtruth", kUsage, [&] { return run(argc, argv); });
+  return apps::guarded_main<sim::InputError>("oto_groundtruth", [&] { return run(argc, argv); });
 }

@@ -1,4 +1,4 @@
-// oto_tsp FILE.atsp [--time-ms N] [--seed N] [--kicks N]
+// oto_tsp FILE.atsp [--time-ms N] [--seed N] [--kicks N] (--help shows the options)
 // Solves a TSPLIB full-matrix instance as a closed tour and prints one JSON
 // line: {"cost": C, "tour": [0-based nodes], "optimal": bool, "ms": wall time}.
 // Exit codes: 0 solved, 2 bad input or arguments (one line on stderr), 1 internal error.
@@ -14,22 +14,14 @@
 
 #include "oto/atsp/atsp.hpp"
 #include "oto/atsp/tsplib.hpp"
+#include "oto/apps/app_common.hpp"
+#include "oto/apps/cli.hpp"
 
 namespace {
 
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-template <typename T>
-T parse_number(const std::string& flag, const char* text) {
-  T value{};
-  const std::string s = text;
-  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (ec != std::errc() || ptr != s.data() + s.size() || s.empty())
-    throw BadInput(flag + ": bad value '" + s + "'");
-  return value;
-}
 
 // Shortest text that reads back as the same double (integers print without ".0").
 std::string json_number(double v) {
@@ -41,24 +33,15 @@ std::string json_number(double v) {
 int run(int argc, char** argv) {
   std::string file;
   oto::atsp::AtspSolver::Config config;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const bool has_value = i + 1 < argc;
-    if (arg == "--time-ms" || arg == "--seed" || arg == "--kicks") {
-      if (!has_value) throw BadInput(arg + ": missing value");
-      const char* v = argv[++i];
-      if (arg == "--time-ms") config.time_budget_ms = parse_number<double>(arg, v);
-      else if (arg == "--seed") config.seed = parse_number<uint64_t>(arg, v);
-      else config.max_kicks = parse_number<int>(arg, v);
-    } else if (!arg.empty() && arg[0] == '-') {
-      throw BadInput("unknown option " + arg);
-    } else if (file.empty()) {
-      file = arg;
-    } else {
-      throw BadInput("more than one input file ('" + file + "', '" + arg + "')");
-    }
-  }
-  if (file.empty()) throw BadInput("usage: oto_tsp FILE.atsp [--time-ms N] [--seed N] [--kicks N]");
+  auto app = oto::apps::make_command_line(
+      "oto_tsp", "Solves a TSPLIB full-matrix instance as a closed tour and prints one JSON line: "
+                 "{\"cost\": C, \"tour\": [0-based nodes], \"optimal\": bool, \"ms\": wall time}.");
+  app->add_option("file", file, "The instance (TSPLIB, EDGE_WEIGHT_FORMAT FULL_MATRIX)")->type_name("FILE.atsp")
+      ->required();
+  app->add_option("--time-ms", config.time_budget_ms, "The solver's time budget");
+  oto::apps::add_seed_option(*app, config.seed, "The solver's seed");
+  app->add_option("--kicks", config.max_kicks, "The solver's maximum number of kicks");
+  if (const auto rc = oto::apps::parse_command_line(*app, argc, argv)) return *rc;
 
   std::optional<oto::atsp::AtspSolver> solver;
   try {
@@ -94,13 +77,5 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const BadInput& e) {
-    std::fprintf(stderr, "oto_tsp: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "oto_tsp: internal error: %s\n", e.what());
-    return 1;
-  }
+  return oto::apps::guarded_main<BadInput>("oto_tsp", [&] { return run(argc, argv); });
 }

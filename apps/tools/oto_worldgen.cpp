@@ -6,16 +6,18 @@
 // clearance, start clearance) before anything is written.
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "oto/apps/app_common.hpp"
+#include "oto/apps/cli.hpp"
 #include "oto/sim/errors.hpp"
 #include "oto/sim/worldgen.hpp"
 
@@ -27,52 +29,25 @@ using oto::sim::GeneratedWorld;
 struct Args {
   std::string world;
   uint64_t seed = 0;
-  bool seed_set = false;
   fs::path out;
 };
 
-constexpr const char* kUsage =
-    "usage: oto_worldgen --world maze|indoor|garage|mini|all --seed N --out DIR";
-
-class UsageError : public std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-uint64_t parse_seed(const std::string& text) {
-  if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
-    throw UsageError("--seed expects a non-negative integer, got '" + text + "'");
-  errno = 0;
-  const unsigned long long value = std::strtoull(text.c_str(), nullptr, 10);
-  if (errno == ERANGE) throw UsageError("--seed out of range: " + text);
-  return value;
-}
-
-Args parse_args(int argc, char** argv) {
+// The command line; nothing when --help or --version ended the program.
+std::optional<Args> parse_args(int argc, char** argv, int& exit_code) {
   Args args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage << "\n";
-      std::exit(0);
-    }
-    if (i + 1 >= argc) throw UsageError("missing value after " + flag);
-    const std::string value = argv[++i];
-    if (flag == "--world") {
-      args.world = value;
-    } else if (flag == "--seed") {
-      args.seed = parse_seed(value);
-      args.seed_set = true;
-    } else if (flag == "--out") {
-      args.out = value;
-    } else {
-      throw UsageError("unknown argument '" + flag + "'");
-    }
+  std::vector<std::string> choices = oto::sim::world_names();
+  choices.push_back("all");
+  auto app = oto::apps::make_command_line("oto_worldgen",
+                                          "Writes a generated world (mesh, world YAML, scripted route) into a "
+                                          "folder. The same seed gives byte-identical files.");
+  app->add_option("--world", args.world, "The world to generate, by name")->required()
+      ->check(CLI::IsMember(choices));
+  oto::apps::add_seed_option(*app, args.seed, "The generator's seed")->required();
+  oto::apps::add_out_option(*app, args.out, "The folder the files are written to")->required();
+  if (const auto rc = oto::apps::parse_command_line(*app, argc, argv)) {
+    exit_code = *rc;
+    return std::nullopt;
   }
-  if (args.world.empty() || !args.seed_set || args.out.empty())
-    throw UsageError("--world, --seed and --out are required");
-  const auto& names = oto::sim::world_names();
-  if (args.world != "all" && std::find(names.begin(), names.end(), args.world) == names.end())
-    throw UsageError("unknown world '" + args.world + "' (expected maze|indoor|garage|mini|all)");
   return args;
 }
 
@@ -139,30 +114,22 @@ void generate(const std::string& name, uint64_t seed, const fs::path& dir) {
       size.z(), oto::sim::route_length_m(world.route_W), world.route_W.size());
 }
 
+int run(const Args& args) {
+  std::error_code ec;
+  fs::create_directories(args.out, ec);
+  if (ec) throw oto::sim::InputError(args.out.string(), "", "cannot create directory: " + ec.message());
+  const std::vector<std::string> worlds =
+      args.world == "all" ? oto::sim::world_names() : std::vector<std::string>{args.world};
+  for (const auto& name : worlds) generate(name, args.seed, args.out);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  Args args;
-  try {
-    args = parse_args(argc, argv);
-  } catch (const UsageError& e) {
-    std::cerr << "oto_worldgen: " << e.what() << " (" << kUsage << ")\n";
-    return 2;
-  }
-  try {
-    std::error_code ec;
-    fs::create_directories(args.out, ec);
-    if (ec)
-      throw oto::sim::InputError(args.out.string(), "", "cannot create directory: " + ec.message());
-    const std::vector<std::string> worlds =
-        args.world == "all" ? oto::sim::world_names() : std::vector<std::string>{args.world};
-    for (const auto& name : worlds) generate(name, args.seed, args.out);
-  } catch (const oto::sim::InputError& e) {
-    std::cerr << "oto_worldgen: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "oto_worldgen: generation failed: " << e.what() << "\n";
-    return 1;
-  }
-  return 0;
+  return oto::apps::guarded_main<oto::sim::InputError>("oto_worldgen", [&] {
+    int exit_code = 0;
+    const auto args = parse_args(argc, argv, exit_code);
+    return args ? run(*args) : exit_code;
+  });
 }

@@ -6,7 +6,7 @@
 //   blocks:    the same tracker fed every change as an occupancy change
 //   full:      FullFrontierDetector over the window (TARE's detection)
 // and checks that the three give the same window set. Prints medians.
-//   build/bin/bench_frontier [WORLD.yaml] [MAX_SCANS]   (garage, 3000 by default)
+//   build/bin/bench_frontier [WORLD.yaml] [MAX_SCANS]   (garage, 3000 by default; --help)
 
 #include <algorithm>
 #include <chrono>
@@ -15,19 +15,27 @@
 #include <random>
 #include <stdexcept>
 
+#include "oto/apps/app_common.hpp"
+#include "oto/apps/cli.hpp"
 #include "oto/perception/frontier.hpp"
+#include "oto/sim/errors.hpp"
 #include "oto/planners/oto/frontier_tracker.hpp"
 #include "oto/sim/route_file.hpp"
 #include "planner_config.hpp"
 #include "route_replay.hpp"
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   using namespace oto;
   using testing::median;
   using testing::time_ms;
-  const std::filesystem::path world =
-      argc > 1 ? std::filesystem::path(argv[1]) : std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "garage.yaml";
-  const size_t max_scans = argc > 2 ? std::strtoul(argv[2], nullptr, 10) : 3000;
+  std::filesystem::path world = std::filesystem::path(OTO_SOURCE_DIR) / "worlds" / "garage.yaml";
+  size_t max_scans = 3000;
+  auto app = apps::make_command_line("bench_frontier",
+                                     "Frontier detection speed on a world's scripted route: the selective update, "
+                                     "the tracker fed every change, and the full-window detector, per cycle.");
+  app->add_option("world", world, "The world (its route is WORLD.route.csv)")->type_name("WORLD.yaml");
+  app->add_option("max_scans", max_scans, "At most this many scans of the route")->check(CLI::PositiveNumber);  // an integer: CLI11's own check
+  if (const auto rc = apps::parse_command_line(*app, argc, argv)) return *rc;
   const sim::Scenario scenario(world, sim::RunConfig{});
   const planners::tare::ExplorationConfig config = apps::load_planner_config(scenario, {}, 1);
   perception::OccupancyMap::Config mc = config.map;
@@ -89,4 +97,8 @@ int main(int argc, char** argv) {
   std::printf("full / selective %.1fx, full / blocks %.1fx; cells checked (median): %.0f vs %.0f\n", f / s, f / b,
               median(sel_checked), median(blk_checked));
   return 0;
+}
+
+int main(int argc, char** argv) {
+  return oto::apps::guarded_main<oto::sim::InputError>("bench_frontier", [&] { return run(argc, argv); });
 }

@@ -22,27 +22,14 @@ inline std::filesystem::path default_cache_dir() {
   return {};
 }
 
-inline uint64_t parse_seed(const std::string& text) {
-  size_t used = 0;
-  unsigned long long v = 0;
-  try {
-    v = std::stoull(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || text[0] == '-')
-    throw UsageError("--seed: expected a non-negative integer, got '" + text + "'");
-  return v;
-}
-
 // Runs a program body and maps errors to the exit codes of all our programs:
 // 2 with one line for bad use or bad input, 1 for internal errors.
 template <class InputError, class Body>
-int guarded_main(const char* program, const char* usage, Body&& body) {
+int guarded_main(const char* program, Body&& body) {
   try {
     return body();
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "%s: %s\n%s", program, e.what(), usage);
+    std::fprintf(stderr, "%s: %s (%s --help shows the usage)\n", program, e.what(), program);
     return 2;
   } catch (const InputError& e) {
     std::fprintf(stderr, "%s: %s\n", program, e.what());
