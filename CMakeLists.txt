@@ -50,6 +50,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the files a run records
 
 # Robot side (no simulator libraries): core types, solvers, perception, planners.
 add_subdirectory(core)
@@ -57,7 +58,9 @@ add_subdirectory(solvers/atsp)
 add_subdirectory(perception)
 add_subdirectory(planners)
 add_subdirectory(nav)
-# The simulator (the true world and its judge), then the programs where the two meet.
+# File formats, then the simulator (the true world and its judge), then the
+# programs where the two meet.
+add_subdirectory(io)
 add_subdirectory(sim)
 add_subdirectory(apps)
 

@@ -7,7 +7,7 @@ set(OTO_BUILD_INFO_CPP ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 set(OTO_LIBRARY_VERSIONS
   "Eigen=${Eigen3_VERSION}" "OctoMap=${octomap_VERSION}" "PCL=${PCL_VERSION}" "Embree=${embree_VERSION}"
   "assimp=${assimp_VERSION}" "yaml-cpp=${yaml-cpp_VERSION}" "OSMesa=${OSMESA_VERSION}" "libpng=${PNG_VERSION_STRING}"
-  "CLI11=${CLI11_VERSION}" "nlohmann_json=${nlohmann_json_VERSION}")
+  "CLI11=${CLI11_VERSION}" "nlohmann_json=${nlohmann_json_VERSION}" "OpenSSL=${OPENSSL_VERSION}")
 list(JOIN OTO_LIBRARY_VERSIONS "|" OTO_LIBRARY_VERSIONS)  # one command-line word
 add_custom_target(oto_build_info_gen
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT_FILE=${OTO_BUILD_INFO_CPP}
@@ -15,10 +15,10 @@ add_custom_target(oto_build_info_gen
           -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
   BYPRODUCTS ${OTO_BUILD_INFO_CPP}
   COMMENT "Build info (commit, libraries)" VERBATIM)
-add_library(oto_app_common STATIC common/src/cli.cpp ${OTO_BUILD_INFO_CPP})
+add_library(oto_app_common STATIC common/src/cli.cpp common/src/machine.cpp common/src/progress.cpp common/src/provenance.cpp ${OTO_BUILD_INFO_CPP})
 add_dependencies(oto_app_common oto_build_info_gen)
 target_include_directories(oto_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
-target_link_libraries(oto_app_common PUBLIC CLI11::CLI11 PRIVATE oto_warnings)
+target_link_libraries(oto_app_common PUBLIC CLI11::CLI11 oto_json PRIVATE OpenSSL::Crypto oto_warnings)
 
 # The robot's software as the simulator runs it: a planner and navigation.
 add_library(oto_robot_stack INTERFACE)
@@ -55,7 +55,7 @@ add_executable(oto_bench
   bench/bench_runlog.cpp
 )
 target_compile_definitions(oto_bench PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(oto_bench PRIVATE oto_app_common oto_warnings)
+target_link_libraries(oto_bench PRIVATE oto_app_common oto_json nlohmann_json::nlohmann_json oto_warnings)
 # Its default --oto-explore is the oto_explore beside it.
 add_dependencies(oto_bench oto_explore)
 
@@ -65,4 +65,4 @@ target_link_libraries(oto_groundtruth PRIVATE oto_sim oto_app_common oto_warning
 add_executable(oto_worldgen tools/oto_worldgen.cpp)
 target_link_libraries(oto_worldgen PRIVATE oto_worldgen_lib oto_app_common oto_warnings)
 add_executable(oto_tsp tools/oto_tsp.cpp)
-target_link_libraries(oto_tsp PRIVATE oto_atsp oto_app_common oto_warnings)
+target_link_libraries(oto_tsp PRIVATE oto_atsp oto_app_common oto_json oto_warnings)

@@ -38,11 +38,10 @@ add_library(oto_sim
   run/src/run_config.cpp
   run/src/scenario.cpp
   run/src/run_output.cpp
-  run/src/json_writer.cpp
   run/src/route_file.cpp
 )
 target_include_directories(oto_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/run/include)
-target_link_libraries(oto_sim PUBLIC oto_sim_truth oto_nav PRIVATE yaml-cpp oto_warnings)
+target_link_libraries(oto_sim PUBLIC oto_sim_truth oto_nav oto_json PRIVATE yaml-cpp oto_warnings)
 
 # Deterministic world generator (worlds/README.md).
 add_library(oto_worldgen_lib

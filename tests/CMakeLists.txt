@@ -61,6 +61,7 @@ oto_test(test_ground_truth sim/test_ground_truth.cpp)
 # Command-line behaviour (exit codes, files) through the real program.
 add_test(NAME cli_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/help.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_provenance COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/provenance.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 oto_test(test_mesh sim/test_mesh.cpp)
 
@@ -122,7 +123,7 @@ target_link_libraries(test_methods_mini PRIVATE oto_app_config GTest::gtest_main
 target_compile_definitions(test_methods_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_methods_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS scenario)
 
-set_tests_properties(cli_help cli_bad_input cli_determinism cli_worldgen cli_bench_args cli_bench_check cli_bench
+set_tests_properties(cli_help cli_provenance cli_bad_input cli_determinism cli_worldgen cli_bench_args cli_bench_check cli_bench
   PROPERTIES LABELS cli)
 
 # Every gtest program in this folder (test_*), without the apps or benchmarks.

@@ -8,6 +8,7 @@
 #include "bench_common.hpp"
 #include "bench_json.hpp"
 #include "bench_layout.hpp"
+#include "oto/json/writer.hpp"
 
 namespace oto::bench {
 
@@ -21,29 +22,29 @@ struct Expected {
 
 std::vector<Expected> read_baseline(const fs::path& file) {
   const Json j = read_json_file(file);
-  const Json* trials = j.find("trials");
+  const Json* trials = find(j, "trials");
   if (!trials || !trials->is_array())
     throw InputError(file.string() + ": key 'trials' missing or not a list");
   std::vector<Expected> out;
-  for (size_t i = 0; i < trials->items().size(); ++i) {
-    const Json& t = trials->items()[i];
+  for (size_t i = 0; i < trials->size(); ++i) {
+    const Json& t = (*trials)[i];
     const auto bad = [&](const char* key) {
       return InputError(file.string() + ": trials[" + std::to_string(i) + "]: key '" + key +
                         "' missing or of the wrong type");
     };
-    const Json* world = t.find("world");
-    const Json* method = t.find("method");
-    const Json* seed = t.find("seed");
-    const Json* time = t.find("exploration_time_s");
-    const Json* distance = t.find("distance_m");
+    const Json* world = find(t, "world");
+    const Json* method = find(t, "method");
+    const Json* seed = find(t, "seed");
+    const Json* time = find(t, "exploration_time_s");
+    const Json* distance = find(t, "distance_m");
     if (!world || !world->is_string()) throw bad("world");
     if (!method || !method->is_string()) throw bad("method");
-    if (!seed || !seed->is_number() || seed->number() < 0) throw bad("seed");
+    if (!seed || !seed->is_number_unsigned()) throw bad("seed");
     if (!time || !time->is_number()) throw bad("exploration_time_s");
     if (!distance || !distance->is_number()) throw bad("distance_m");
-    out.push_back({{world->string(), method->string(), static_cast<uint64_t>(seed->number())},
-                   time->number(),
-                   distance->number()});
+    out.push_back({{world->get<std::string>(), method->get<std::string>(), seed->get<uint64_t>()},
+                   time->get<double>(),
+                   distance->get<double>()});
   }
   return out;
 }
@@ -57,19 +58,21 @@ std::string worse(const char* what, double now, double base, const char* unit) {
 }  // namespace
 
 std::string baseline_json(const fs::path& out) {
-  std::string text = "{\n  \"trials\": [";
-  const auto keys = find_finished(out);
-  for (size_t i = 0; i < keys.size(); ++i) {
-    const TrialSummary s = read_summary(out, keys[i]);
-    text += std::string(i ? "," : "") + "\n    {\"world\": " + json_quote(s.key.world) +
-            ", \"method\": " + json_quote(s.key.method) +
-            ", \"seed\": " + std::to_string(s.key.seed) + ", \"status\": " + json_quote(s.status) +
-            ", \"coverage\": " + fixed(s.coverage, 6) +
-            ", \"collisions\": " + std::to_string(s.collisions) +
-            ", \"exploration_time_s\": " + fixed(s.exploration_time_s, 3) +
-            ", \"distance_m\": " + fixed(s.distance_m, 3) + "}";
+  json::Array trials;
+  for (const TrialKey& key : find_finished(out)) {
+    const TrialSummary s = read_summary(out, key);
+    json::Object t;
+    t.add("world", s.key.world)
+        .add("method", s.key.method)
+        .add("seed", s.key.seed)
+        .add("status", s.status)
+        .add("coverage", s.coverage, 6)
+        .add("collisions", s.collisions)
+        .add("exploration_time_s", s.exploration_time_s, 3)
+        .add("distance_m", s.distance_m, 3);
+    trials.push(t);
   }
-  return text + (keys.empty() ? "]\n}\n" : "\n  ]\n}\n");
+  return json::Object().add("trials", trials).str() + "\n";
 }
 
 int check_bench(const fs::path& out, const fs::path& baseline, const CheckLimits& limits) {

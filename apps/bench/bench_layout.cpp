@@ -9,6 +9,7 @@
 
 #include "bench_common.hpp"
 #include "bench_json.hpp"
+#include "oto/apps/provenance.hpp"
 
 namespace oto::bench {
 
@@ -38,13 +39,6 @@ std::vector<fs::path> subdirs(const fs::path& dir) {
     if (it->is_directory(ec)) out.push_back(it->path());
   }
   return out;
-}
-
-double number(const Json& j, const char* key, const fs::path& file) {
-  const Json* v = j.find(key);
-  if (!v || !v->is_number())
-    throw InputError(file.string() + ": key '" + key + "' missing or not a number");
-  return v->number();
 }
 
 }  // namespace
@@ -123,29 +117,50 @@ void read_coverage_times(const fs::path& file, TrialSummary& s) {
 }
 }  // namespace
 
+namespace {
+
+// A trial folder's format: run.json's format_version (folders without one are
+// format 1); a newer format than this program reads is refused.
+int trial_format(const fs::path& dir) {
+  const fs::path file = dir / "run.json";
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return 1;
+  const Json j = read_json_file(file);
+  const Json* v = find(j, "format_version");
+  if (!v || !v->is_number_unsigned()) throw InputError(file.string() + ": key 'format_version' missing");
+  const int format = static_cast<int>(std::min<uint64_t>(v->get<uint64_t>(), 1000000));
+  if (format > apps::kRunFormatVersion)
+    throw InputError(file.string() + ": run folder format " + std::to_string(format) + " is newer than this oto_bench reads (" +
+                     std::to_string(apps::kRunFormatVersion) + "); use a newer oto_bench");
+  return format;
+}
+
+}  // namespace
+
 TrialSummary read_summary(const fs::path& out, const TrialKey& key) {
+  trial_format(trial_dir(out, key));
   const fs::path file = trial_dir(out, key) / "summary.json";
   const Json j = read_json_file(file);
   TrialSummary s;
   s.key = key;
-  const Json* status = j.find("status");
+  const Json* status = find(j, "status");
   if (!status || !status->is_string()) throw InputError(file.string() + ": key 'status' missing");
-  s.status = status->string();
+  s.status = status->get<std::string>();
   s.exploration_time_s = number(j, "exploration_time_s", file);
   s.distance_m = number(j, "distance_m", file);
   s.coverage = number(j, "coverage", file);
   s.collisions = static_cast<int64_t>(number(j, "collisions", file));
-  if (const Json* v = j.find("explored_volume_m3"); v && v->is_number())
-    s.explored_volume_m3 = v->number();
+  if (const Json* v = find(j, "explored_volume_m3"); v && v->is_number())
+    s.explored_volume_m3 = v->get<double>();
   // Older runs lack sim_time_s; the exploration time is a lower bound of it.
-  if (const Json* v = j.find("sim_time_s"); v && v->is_number())
-    s.sim_time_s = v->number();
+  if (const Json* v = find(j, "sim_time_s"); v && v->is_number())
+    s.sim_time_s = v->get<double>();
   else
     s.sim_time_s = s.exploration_time_s;
-  if (const Json* v = j.find_path("planner_ms.median"); v && v->is_number())
-    s.planner_ms_median = v->number();
-  if (const Json* v = j.find_path("frontier_update_ms.median"); v && v->is_number())
-    s.frontier_update_ms_median = v->number();
+  if (const Json* v = find_path(j, "planner_ms.median"); v && v->is_number())
+    s.planner_ms_median = v->get<double>();
+  if (const Json* v = find_path(j, "frontier_update_ms.median"); v && v->is_number())
+    s.frontier_update_ms_median = v->get<double>();
   read_coverage_times(trial_dir(out, key) / "metrics.csv", s);
   return s;
 }

@@ -1,35 +1,17 @@
 #include "bench_runlog.hpp"
 
-#include <sys/utsname.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "bench_common.hpp"
+#include "oto/apps/build_info.hpp"
+#include "oto/apps/provenance.hpp"
 
 namespace oto::bench {
 
 namespace {
-
-// The value of the first "key: value" (or key=value) line starting with key.
-std::string field(const fs::path& file, const std::string& key, char sep) {
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind(key, 0) != 0) continue;
-    const size_t at = line.find(sep);
-    if (at == std::string::npos) continue;
-    std::string v = line.substr(at + 1);
-    const size_t b = v.find_first_not_of(" \t\"");
-    const size_t e = v.find_last_not_of(" \t\"");
-    return b == std::string::npos ? "" : v.substr(b, e - b + 1);
-  }
-  return "";
-}
 
 // First line of a command's stdout ("" if it fails).
 std::string first_line_of(const std::string& command) {
@@ -68,25 +50,6 @@ void append(const fs::path& out, const std::string& text) {
 
 }  // namespace
 
-MachineInfo this_machine() {
-  MachineInfo m;
-  char host[256] = {};
-  if (::gethostname(host, sizeof(host) - 1) == 0) m.host = host;
-  m.cpu = field("/proc/cpuinfo", "model name", ':');
-  m.cores = std::thread::hardware_concurrency();
-  const std::string mem_kb = field("/proc/meminfo", "MemTotal", ':');
-  if (!mem_kb.empty()) m.memory_gib = std::stod(mem_kb) / (1024.0 * 1024.0);
-  m.os = field("/etc/os-release", "PRETTY_NAME", '=');
-  utsname u{};
-  if (::uname(&u) == 0) m.kernel = std::string(u.sysname) + " " + u.release + " " + u.machine;
-#if defined(__clang__)
-  m.compiler = "oto_bench compiled by clang " __VERSION__;
-#elif defined(__GNUC__)
-  m.compiler = "oto_bench compiled by GCC " __VERSION__;
-#endif
-  return m;
-}
-
 std::string repository_commit(const fs::path& repo) {
   const std::string git = "git -C " + shell_quoted(repo.string()) + " ";
   const std::string head = first_line_of(git + "rev-parse HEAD 2>/dev/null");
@@ -98,15 +61,17 @@ std::string repository_commit(const fs::path& repo) {
 
 fs::path runlog_file(const fs::path& out) { return out / "runs.md"; }
 
-void append_run_start(const fs::path& out, const MachineInfo& m, const std::string& commit,
+void append_run_start(const fs::path& out, const apps::MachineInfo& m, const std::string& commit,
                       const std::string& command_line) {
   std::string t = "\n## Run started " + utc_now() + "\n\n";
   t += "- command: `" + command_line + "`\n";
   t += "- repository commit: " + commit + "\n";
+  t += "- program: " + apps::version_line("oto_bench") + "; bench folder format " +
+       std::to_string(apps::kBenchFormatVersion) + "\n";
   t += "- host: " + m.host + "; " + m.os + "; " + m.kernel + "\n";
   t += "- CPU: " + m.cpu + ", " + std::to_string(m.cores) + " logical cores; memory " +
        fixed(m.memory_gib, 1) + " GiB\n";
-  if (!m.compiler.empty()) t += "- " + m.compiler + "\n";
+  if (!m.compiler.empty()) t += "- oto_bench compiled by " + m.compiler + "\n";
   append(out, t);
 }
 

@@ -10,24 +10,18 @@
 #include <string>
 #include <vector>
 
+#include "oto/apps/machine.hpp"
+
 namespace oto::bench {
 
 namespace fs = std::filesystem;
-
-struct MachineInfo {
-  std::string host, cpu, os, kernel, compiler;
-  unsigned cores = 0;
-  double memory_gib = 0.0;
-};
-
-MachineInfo this_machine();
 
 // "COMMIT" or "COMMIT (with local changes)"; "unknown" outside a git checkout.
 std::string repository_commit(const fs::path& repo);
 
 fs::path runlog_file(const fs::path& out);
 
-void append_run_start(const fs::path& out, const MachineInfo& machine, const std::string& commit,
+void append_run_start(const fs::path& out, const apps::MachineInfo& machine, const std::string& commit,
                       const std::string& command_line);
 void append_run_end(const fs::path& out, double wall_s, int exit_code);
 

@@ -4,6 +4,8 @@
 
 #include "bench_common.hpp"
 #include "bench_json.hpp"
+#include "oto/apps/provenance.hpp"
+#include "oto/json/writer.hpp"
 #include "oto/apps/app_common.hpp"
 
 namespace oto::bench {
@@ -29,22 +31,22 @@ bool plain_name(const std::string& s) {
 }
 
 std::vector<std::string> strings(const Json& j, const char* key, const fs::path& file) {
-  const Json* v = j.find(key);
+  const Json* v = find(j, key);
   if (!v || !v->is_array())
     throw InputError(file.string() + ": key '" + key + "' missing or not a list");
   std::vector<std::string> out;
-  for (const Json& item : v->items()) {
+  for (const Json& item : *v) {
     if (!item.is_string())
       throw InputError(file.string() + ": key '" + key + "' holds a non-string");
-    out.push_back(item.string());
+    out.push_back(item.get<std::string>());
   }
   return out;
 }
 
-std::string json_list(const std::vector<std::string>& items) {
-  std::string out = "[";
-  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + json_quote(items[i]);
-  return out + "]";
+json::Array string_array(const std::vector<std::string>& items) {
+  json::Array out;
+  for (const auto& item : items) out.push(item);
+  return out;
 }
 
 }  // namespace
@@ -157,18 +159,19 @@ bool in_shard(size_t index, const Shard& shard) {
 fs::path manifest_file(const fs::path& out) { return out / "bench.json"; }
 
 void write_manifest(const fs::path& out, const BenchSpec& spec) {
-  std::string text = "{\n  \"worlds\": " + json_list(spec.worlds) +
-                     ",\n  \"methods\": " + json_list(spec.methods) +
-                     ",\n  \"trials\": " + std::to_string(spec.trials) +
-                     ",\n  \"seed_base\": " + std::to_string(spec.seed_base) +
-                     ",\n  \"cap_factor\": " + fixed(spec.cap_factor, 6) +
-                     ",\n  \"configs\": " + json_list(spec.configs) +
-                     ",\n  \"explore_args\": " + json_list(spec.explore_args) +
-                     ",\n  \"renders\": \"" + renders_name(spec.renders) + "\"";
+  json::Object j;
+  j.add("format_version", apps::kBenchFormatVersion)
+      .add("worlds", string_array(spec.worlds))
+      .add("methods", string_array(spec.methods))
+      .add("trials", spec.trials)
+      .add("seed_base", spec.seed_base)
+      .add("cap_factor", spec.cap_factor, 6)
+      .add("configs", string_array(spec.configs))
+      .add("explore_args", string_array(spec.explore_args))
+      .add("renders", renders_name(spec.renders));
   if (spec.shard)
-    text += ",\n  \"shard\": [" + std::to_string(spec.shard->index) + ", " +
-            std::to_string(spec.shard->count) + "]";
-  write_text_atomic(manifest_file(out), text + "\n}\n");
+    j.add("shard", json::Array().push(int64_t{spec.shard->index}).push(int64_t{spec.shard->count}));
+  write_text_atomic(manifest_file(out), j.str() + "\n");
 }
 
 std::optional<BenchSpec> read_manifest(const fs::path& out) {
@@ -176,24 +179,32 @@ std::optional<BenchSpec> read_manifest(const fs::path& out) {
   std::error_code ec;
   if (!fs::exists(file, ec)) return {};
   const Json j = read_json_file(file);
+  // Benches from before the key are format 1, read as they are.
+  if (const Json* v = find(j, "format_version")) {
+    if (!v->is_number_unsigned()) throw InputError(file.string() + ": key 'format_version' is not a number");
+    if (v->get<uint64_t>() > static_cast<uint64_t>(apps::kBenchFormatVersion))
+      throw InputError(file.string() + ": bench folder format " + std::to_string(v->get<uint64_t>()) +
+                       " is newer than this oto_bench reads (" + std::to_string(apps::kBenchFormatVersion) +
+                       "); use a newer oto_bench");
+  }
   BenchSpec spec;
   spec.worlds = strings(j, "worlds", file);
   spec.methods = strings(j, "methods", file);
   spec.configs = strings(j, "configs", file);
   spec.explore_args = strings(j, "explore_args", file);
-  const Json* trials = j.find("trials");
-  const Json* base = j.find("seed_base");
-  const Json* factor = j.find("cap_factor");
-  if (!trials || !trials->is_number() || trials->number() < 1 || !base || !base->is_number() ||
-      !factor || !factor->is_number() || factor->number() <= 0)
+  const Json* trials = find(j, "trials");
+  const Json* base = find(j, "seed_base");
+  const Json* factor = find(j, "cap_factor");
+  if (!trials || !trials->is_number_unsigned() || trials->get<uint64_t>() < 1 || trials->get<uint64_t>() > 100000 ||
+      !base || !base->is_number_unsigned() || !factor || !factor->is_number() || !(factor->get<double>() > 0))
     throw InputError(file.string() + ": trials, seed_base or cap_factor missing or invalid");
-  spec.trials = static_cast<int>(trials->number());
-  spec.seed_base = static_cast<uint64_t>(base->number());
-  spec.cap_factor = factor->number();
+  spec.trials = static_cast<int>(trials->get<uint64_t>());
+  spec.seed_base = base->get<uint64_t>();
+  spec.cap_factor = factor->get<double>();
   // Benches from before the key: every trial rendered, or none with
   // --no-render among the arguments passed on (now this key's "none").
-  if (const Json* renders = j.find("renders")) {
-    const auto r = renders->is_string() ? renders_from_name(renders->string()) : std::nullopt;
+  if (const Json* renders = find(j, "renders")) {
+    const auto r = renders->is_string() ? renders_from_name(renders->get<std::string>()) : std::nullopt;
     if (!r) throw InputError(file.string() + ": key 'renders' is not \"first\", \"all\" or \"none\"");
     spec.renders = *r;
   } else {
@@ -202,12 +213,11 @@ std::optional<BenchSpec> read_manifest(const fs::path& out) {
     spec.renders = kept_end == args.end() ? Renders::kAll : Renders::kNone;
     args.erase(kept_end, args.end());
   }
-  if (const Json* shard = j.find("shard")) {
-    if (!shard->is_array() || shard->items().size() != 2 || !shard->items()[0].is_number() ||
-        !shard->items()[1].is_number())
+  if (const Json* shard = find(j, "shard")) {
+    if (!shard->is_array() || shard->size() != 2 || !(*shard)[0].is_number_integer() ||
+        !(*shard)[1].is_number_integer() || (*shard)[1].get<int64_t>() > 1000000)
       throw InputError(file.string() + ": key 'shard' is not [K, N]");
-    spec.shard = Shard{static_cast<int>(shard->items()[0].number()),
-                       static_cast<int>(shard->items()[1].number())};
+    spec.shard = Shard{static_cast<int>((*shard)[0].get<int64_t>()), static_cast<int>((*shard)[1].get<int64_t>())};
     if (spec.shard->index < 1 || spec.shard->index > spec.shard->count)
       throw InputError(file.string() + ": key 'shard' is not [K, N] with 1 <= K <= N");
   }

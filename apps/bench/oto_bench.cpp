@@ -301,7 +301,7 @@ int run_command(const Args& a) {
   options.jobs = a.jobs;
   options.resume = a.resume;
   options.caps_from = a.caps_from;
-  append_run_start(a.out, this_machine(), repository_commit(a.repo), a.command_line);
+  append_run_start(a.out, apps::this_machine(), repository_commit(a.repo), a.command_line);
   const auto started = std::chrono::steady_clock::now();
   const auto wall_s = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

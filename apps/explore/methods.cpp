@@ -17,8 +17,8 @@
 
 namespace oto::apps {
 
-sim::JsonObject median_p95(std::vector<double> v) {
-  sim::JsonObject j;
+json::Object median_p95(std::vector<double> v) {
+  json::Object j;
   if (v.empty()) return j.add("median", 0.0, 3).add("p95", 0.0, 3);
   std::sort(v.begin(), v.end());
   j.add("median", v[v.size() / 2], 3).add("p95", v[std::min(v.size() - 1, v.size() * 95 / 100)], 3);
@@ -55,9 +55,9 @@ std::string route_csv(const Path& route) {
 }
 
 // The oracle's own account of its route (the run's metrics stay the simulator's).
-sim::JsonObject oracle_summary(const sim::KnownMapOracle::Config& config, const sim::OracleResult& o,
+json::Object oracle_summary(const sim::KnownMapOracle::Config& config, const sim::OracleResult& o,
                                double max_speed_mps) {
-  sim::JsonObject j;
+  json::Object j;
   j.add("viewpoints", static_cast<uint64_t>(o.viewpoints.size()))
       .add("candidates", static_cast<uint64_t>(o.candidates))
       .add("coverage_target", config.coverage_target, 4)
@@ -101,7 +101,7 @@ MethodRun oracle_run(const MethodContext& ctx) {
   };
   run.explores = false;
   const double max_speed = ctx.run.vehicle.max_speed_mps;
-  run.report = [oracle, max_speed](sim::JsonObject& summary, const sim::RunOutput& out,
+  run.report = [oracle, max_speed](json::Object& summary, const sim::RunOutput& out,
                                    const std::vector<CycleRecord>&) {
     summary.add("oracle", oracle_summary(sim::KnownMapOracle::Config{}, *oracle, max_speed));
     // The route itself, re-drivable with --method route --route FILE.
@@ -111,7 +111,7 @@ MethodRun oracle_run(const MethodContext& ctx) {
 }
 
 // The hierarchical planner's own stages and OTO's parts, in summary.json.
-void report_tare(const planners::tare::ExplorationConfig& config, sim::JsonObject& summary,
+void report_tare(const planners::tare::ExplorationConfig& config, json::Object& summary,
                  const std::vector<CycleRecord>& cycles) {
   std::vector<double> frontier, update, full;
   uint64_t mismatches = 0, enclosed = 0;
@@ -128,7 +128,7 @@ void report_tare(const planners::tare::ExplorationConfig& config, sim::JsonObjec
     if (config.oto.selective_frontiers) summary.add("frontier_mismatch_cells", mismatches);
   }
   const auto& oto = config.oto;
-  sim::JsonObject parts;
+  json::Object parts;
   parts.add_bool("selective_frontiers", oto.selective_frontiers)
       .add_bool("enclosed_cost", oto.evaluation.enclosed_cost)
       .add_bool("path_cost", oto.evaluation.path_cost)
@@ -147,7 +147,7 @@ MethodRun tare_run(const MethodContext& ctx, const char* method) {
     if (config.oto.any()) return planners::oto::make_planner(config, start);
     return std::make_unique<planners::tare::ExplorationPlanner>(config, start);
   };
-  run.report = [config](sim::JsonObject& summary, const sim::RunOutput&, const std::vector<CycleRecord>& cycles) {
+  run.report = [config](json::Object& summary, const sim::RunOutput&, const std::vector<CycleRecord>& cycles) {
     report_tare(config, summary, cycles);
   };
   run.write_config = [config](YAML::Emitter& out) {

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "oto/planners/planner.hpp"
-#include "oto/sim/json_writer.hpp"
+#include "oto/json/writer.hpp"
 #include "oto/sim/run_config.hpp"
 #include "oto/sim/run_output.hpp"
 #include "oto/sim/scenario.hpp"
@@ -39,7 +39,7 @@ struct MethodRun {
   std::function<std::unique_ptr<planners::Planner>()> build;
   bool explores = true;  // writes planner_cycles.csv and the planner's summary figures
   // Adds the method's own account to summary.json and files to the run folder.
-  std::function<void(sim::JsonObject& summary, const sim::RunOutput& out, const std::vector<CycleRecord>& cycles)>
+  std::function<void(json::Object& summary, const sim::RunOutput& out, const std::vector<CycleRecord>& cycles)>
       report;
   // Writes the method's effective parameters (its `planner:` section) into
   // the map being emitted; empty: it has none.
@@ -63,6 +63,6 @@ const Method* find_method(const std::string& name);
 std::string method_names();  // "route, tare, ..."
 
 // Median and 95th percentile of per-cycle figures, as summary.json writes them.
-sim::JsonObject median_p95(std::vector<double> v);
+json::Object median_p95(std::vector<double> v);
 
 }  // namespace oto::apps

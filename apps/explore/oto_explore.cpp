@@ -18,6 +18,8 @@
 #include "methods.hpp"
 #include "oto/apps/app_common.hpp"
 #include "oto/apps/cli.hpp"
+#include "oto/apps/progress.hpp"
+#include "oto/apps/provenance.hpp"
 #include "oto/sim/errors.hpp"
 #include "oto/sim/regions.hpp"
 #include "oto/sim/render.hpp"
@@ -143,8 +145,8 @@ std::string cycles_csv(const std::vector<apps::CycleRecord>& cycles) {
   return text;
 }
 
-sim::JsonObject ground_truth_summary(const sim::GroundTruth& gt) {
-  sim::JsonObject truth;
+json::Object ground_truth_summary(const sim::GroundTruth& gt) {
+  json::Object truth;
   truth.add("observable_voxels", static_cast<uint64_t>(gt.num_observable))
       .add("reachable_area_m2", gt.reachable_area_m2(), 2)
       .add("view_poses", static_cast<uint64_t>(gt.num_view_poses));
@@ -152,7 +154,7 @@ sim::JsonObject ground_truth_summary(const sim::GroundTruth& gt) {
 }
 
 // The planner's figures every exploring method reports.
-void add_planner_summary(sim::JsonObject& summary, const std::vector<apps::CycleRecord>& cycles) {
+void add_planner_summary(json::Object& summary, const std::vector<apps::CycleRecord>& cycles) {
   std::vector<double> total;
   for (const auto& c : cycles) total.push_back(c.stat("total_ms"));
   summary.add("planner_cycles", static_cast<uint64_t>(total.size())).add("planner_ms", apps::median_p95(total));
@@ -172,6 +174,30 @@ std::string effective_config(const sim::RunConfig& config, const apps::MethodRun
          std::string(out.c_str()) + "\n";
 }
 
+// What made this run: the program's build, the command line, the machine,
+// the world's and the mesh's hashes; config.yaml holds the effective configuration.
+json::Object run_record(const Args& args, const sim::Scenario& scenario) {
+  const sim::WorldSpec& spec = scenario.spec();
+  json::Object world;
+  world.add("name", spec.name)
+      .add("file", std::filesystem::absolute(spec.yaml_path).string())
+      .add("sha256", apps::file_sha256(spec.yaml_path))
+      .add("mesh", std::filesystem::absolute(spec.mesh_path).string())
+      .add("mesh_sha256", apps::file_sha256(spec.mesh_path));
+  json::Object j;
+  j.add("format_version", apps::kRunFormatVersion)
+      .add("program", "oto_explore")
+      .add("build", apps::build_json())
+      .add("command_line", args.command_line)
+      .add("working_directory", std::filesystem::current_path().string())
+      .add("machine", apps::machine_json(apps::this_machine()))
+      .add("world", world)
+      .add("method", args.method)
+      .add("seed", args.seed)
+      .add("effective_config", "config.yaml");
+  return j;
+}
+
 int run(const Args& args) {
   // Everything that can be wrong with the input is checked before any output exists.
   sim::RunOutput::check_target(args.out, args.replace);
@@ -182,21 +208,37 @@ int run(const Args& args) {
                                     args.route, args.profile, args.measure_full_frontier};
   apps::MethodRun method_run = method.setup(context);
 
-  const sim::GroundTruth& gt = scenario.ground_truth(args.cache_dir);
+  apps::ProgressLine progress("oto_explore", args.quiet);
+  const sim::GroundTruth& gt = scenario.ground_truth(args.cache_dir, [&](size_t done, size_t total) {
+    if (progress.due() || done == total)
+      progress.update("computing ground truth: " + std::to_string(total) + " poses, " +
+                          std::to_string(total ? 100 * done / total : 100) + " %",
+                      done == 0 || done == total);
+  });
+  progress.finish();
   apps::RobotStack robot(method_run.build(), config.follower);
-  const sim::RunResult result =
-      sim::run_simulation(scenario.sim_world(), config.vehicle, config.sim, robot, args.seed);
+  const double run_start_s = progress.elapsed_s();
+  const sim::RunResult result = sim::run_simulation(
+      scenario.sim_world(), config.vehicle, config.sim, robot, args.seed, [&](const sim::MetricsRow& row) {
+        if (!progress.due()) return;
+        char text[128];
+        const double wall_s = progress.elapsed_s() - run_start_s;
+        std::snprintf(text, sizeof text, "sim %.0f s, %.1f m, coverage %.3f, %.0fx real time", row.time_s,
+                      row.distance_m, row.coverage, wall_s > 0 ? row.time_s / wall_s : 0.0);
+        progress.update(text);
+      });
+  progress.finish();
 
   sim::RunOutput out(args.out, args.replace);
   out.write_metrics(result);
   out.write_trajectory(result);
   out.write_collisions(result);
-  sim::JsonObject summary = sim::make_summary({scenario.spec().name, args.method, args.seed}, result);
+  json::Object summary = sim::make_summary({scenario.spec().name, args.method, args.seed}, result);
   summary.add("ground_truth", ground_truth_summary(gt));
   if (!scenario.spec().regions.empty()) {
-    sim::JsonObject regions;
+    json::Object regions;
     for (const auto& r : sim::region_results(scenario.spec().regions, gt, result.observed_voxels, result.trajectory)) {
-      sim::JsonObject one;
+      json::Object one;
       one.add_bool("visited", r.visited).add("coverage", r.coverage, 4);
       regions.add(r.name, one);
     }
@@ -207,6 +249,7 @@ int run(const Args& args) {
   if (method_run.explores) out.write_text("planner_cycles.csv", cycles_csv(robot.cycles()));
   out.write_text("summary.json", summary.str() + "\n");
   out.write_text("config.yaml", effective_config(config, method_run));
+  out.write_text("run.json", run_record(args, scenario).str() + "\n");
   if (args.render) render(scenario, result, out);
   if (!args.save_map.empty() && robot.planner().occupancy_map())
     robot.planner().occupancy_map()->save(args.save_map.string());

@@ -10,7 +10,7 @@
 #include "oto/apps/app_common.hpp"
 #include "oto/apps/cli.hpp"
 #include "oto/sim/errors.hpp"
-#include "oto/sim/json_writer.hpp"
+#include "oto/json/writer.hpp"
 #include "oto/sim/scenario.hpp"
 
 namespace {
@@ -31,7 +31,7 @@ int run(int argc, char** argv) {
   const sim::GroundTruth& gt = scenario.ground_truth(cache);
   const Eigen::Vector3f size = scenario.mesh().bounds().sizes();
   const double voxel = gt.grid.voxel_m();
-  sim::JsonObject j;
+  json::Object j;
   j.add("world", scenario.spec().name)
       .add("triangles", static_cast<uint64_t>(scenario.mesh().num_triangles()))
       .add("size_x_m", static_cast<double>(size.x()), 2)

@@ -3,7 +3,6 @@
 // line: {"cost": C, "tour": [0-based nodes], "optimal": bool, "ms": wall time}.
 // Exit codes: 0 solved, 2 bad input or arguments (one line on stderr), 1 internal error.
 
-#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -16,19 +15,13 @@
 #include "oto/atsp/tsplib.hpp"
 #include "oto/apps/app_common.hpp"
 #include "oto/apps/cli.hpp"
+#include "oto/json/writer.hpp"
 
 namespace {
 
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
-
-// Shortest text that reads back as the same double (integers print without ".0").
-std::string json_number(double v) {
-  char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
 
 int run(int argc, char** argv) {
   std::string file;
@@ -62,12 +55,11 @@ int run(int argc, char** argv) {
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
-  std::string out = "{\"cost\": " + json_number(sol.cost) + ", \"tour\": [";
-  for (size_t i = 0; i < sol.order.size(); ++i) out += (i ? ", " : "") + std::to_string(sol.order[i]);
-  char ms_text[32];
-  std::snprintf(ms_text, sizeof ms_text, "%.3f", ms);
-  out += std::string("], \"optimal\": ") + (sol.optimal ? "true" : "false") + ", \"ms\": " + ms_text + "}";
-  std::puts(out.c_str());
+  oto::json::Array tour;
+  for (const int node : sol.order) tour.push(int64_t{node});
+  oto::json::Object out;
+  out.add_round_trip("cost", sol.cost).add("tour", tour).add_bool("optimal", sol.optimal).add("ms", ms, 3);
+  std::puts(out.str_inline().c_str());
   if (sol.time_budget_hit)
     std::fprintf(stderr, "oto_tsp: %s: time budget hit after %d kicks; the result may vary between runs\n",
                  file.c_str(), sol.kicks);

@@ -11,8 +11,8 @@ namespace oto::sim {
 
 namespace fs = std::filesystem;
 
-JsonObject make_summary(const RunIdentity& id, const RunResult& r) {
-  JsonObject j;
+json::Object make_summary(const RunIdentity& id, const RunResult& r) {
+  json::Object j;
   j.add("world", id.world)
       .add("method", id.method)
       .add("seed", id.seed)

@@ -26,10 +26,11 @@ Scenario::Scenario(const std::filesystem::path& world_yaml, const RunConfig& con
     throw InputError(file, "start.position_m", "start pose is inside an obstacle");
 }
 
-const GroundTruth& Scenario::ground_truth(const std::filesystem::path& cache_dir) {
+const GroundTruth& Scenario::ground_truth(const std::filesystem::path& cache_dir, const GroundTruthProgress& progress) {
   if (!ground_truth_) {
     GroundTruthInputs in{terrain_.get(), lidar_.get(), mesh_hash_, start_.position_W, spec_.bounds_W};
-    ground_truth_ = std::make_unique<GroundTruth>(ground_truth_cached(in, config_.ground_truth, cache_dir));
+    ground_truth_ =
+        std::make_unique<GroundTruth>(ground_truth_cached(in, config_.ground_truth, cache_dir, progress));
   }
   return *ground_truth_;
 }

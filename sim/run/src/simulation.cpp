@@ -52,7 +52,8 @@ struct Schedule {
 }  // namespace
 
 RunResult run_simulation(const SimWorld& world, const VehicleConfig& vehicle_config,
-                         const SimConfig& config, Robot& robot, uint64_t seed) {
+                         const SimConfig& config, Robot& robot, uint64_t seed,
+                         const MetricsObserver& on_metrics) {
   config.validate();
   const auto wall0 = Clock::now();
   Vehicle vehicle(vehicle_config, *world.terrain, world.start);
@@ -85,6 +86,7 @@ RunResult run_simulation(const SimWorld& world, const VehicleConfig& vehicle_con
       robot.on_scan(scan, vehicle.odometry());
       ++r.scans;
       r.metrics.push_back({t, r.distance_m, coverage.explored_volume_m3(), coverage.coverage(), planner_ms});
+      if (on_metrics) on_metrics(r.metrics.back());
     }
     if (plans.due(now)) {
       const auto p0 = Clock::now();

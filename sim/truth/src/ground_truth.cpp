@@ -1,5 +1,6 @@
 #include "oto/sim/ground_truth.hpp"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -25,11 +26,13 @@ namespace {
 // and the masks are OR-ed, so the result does not depend on scheduling.
 std::vector<uint8_t> observe(const GroundTruthInputs& in, const VoxelGrid& grid,
                              const ReachableGround& ground, const std::vector<ViewPose>& poses,
-                             int threads) {
+                             int threads, const GroundTruthProgress& progress) {
   const Lidar& lidar = *in.lidar;
   const double min_range = lidar.config().min_range_m;
   const double height = lidar.config().sensor_height_m;
   std::vector<std::vector<uint8_t>> masks(threads, std::vector<uint8_t>(grid.size(), 0));
+  std::atomic<size_t> done{0};
+  if (progress) progress(0, poses.size());
   auto work = [&](int worker) {
     std::vector<Eigen::Vector3f> dirs;
     std::vector<float> t;
@@ -42,12 +45,15 @@ std::vector<uint8_t> observe(const GroundTruthInputs& in, const VoxelGrid& grid,
         const Eigen::Vector3f hit = origin.cast<float>() + dirs[r] * t[r];
         if (const auto idx = grid.index(hit)) masks[worker][*idx] = 1;
       }
+      const size_t now_done = done.fetch_add(1, std::memory_order_relaxed) + 1;
+      if (worker == 0 && progress && i % 64 == 0) progress(now_done, poses.size());
     }
   };
   std::vector<std::thread> pool;
   for (int w = 1; w < threads; ++w) pool.emplace_back(work, w);
   work(0);
   for (auto& th : pool) th.join();
+  if (progress) progress(poses.size(), poses.size());
   for (int w = 1; w < threads; ++w)
     for (size_t i = 0; i < grid.size(); ++i) masks[0][i] |= masks[w][i];
   return std::move(masks[0]);
@@ -55,7 +61,8 @@ std::vector<uint8_t> observe(const GroundTruthInputs& in, const VoxelGrid& grid,
 
 }  // namespace
 
-GroundTruth compute_ground_truth(const GroundTruthInputs& in, const GroundTruthConfig& config) {
+GroundTruth compute_ground_truth(const GroundTruthInputs& in, const GroundTruthConfig& config,
+                                 const GroundTruthProgress& progress) {
   config.validate();
   if (!in.terrain || !in.lidar) throw std::invalid_argument("compute_ground_truth: missing inputs");
   const auto t0 = std::chrono::steady_clock::now();
@@ -68,7 +75,7 @@ GroundTruth compute_ground_truth(const GroundTruthInputs& in, const GroundTruthC
   const std::vector<ViewPose> poses =
       view_poses(ground, config.pose_spacing_m, in.lidar->config().azimuth_samples);
   gt.num_view_poses = poses.size();
-  gt.observable = observe(in, gt.grid, ground, poses, config.threads);
+  gt.observable = observe(in, gt.grid, ground, poses, config.threads, progress);
   gt.reachable_ground_W = ground.nodes_W;
   for (uint8_t v : gt.observable) gt.num_observable += v;
   gt.compute_seconds =

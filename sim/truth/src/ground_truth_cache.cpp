@@ -117,8 +117,8 @@ uint64_t ground_truth_key(const GroundTruthInputs& in, const GroundTruthConfig& 
 }
 
 GroundTruth ground_truth_cached(const GroundTruthInputs& in, const GroundTruthConfig& config,
-                                const std::filesystem::path& cache_dir) {
-  if (cache_dir.empty()) return compute_ground_truth(in, config);
+                                const std::filesystem::path& cache_dir, const GroundTruthProgress& progress) {
+  if (cache_dir.empty()) return compute_ground_truth(in, config, progress);
   const uint64_t key = ground_truth_key(in, config);
   char name[40];
   std::snprintf(name, sizeof(name), "gt-%016llx.bin", static_cast<unsigned long long>(key));
@@ -128,7 +128,7 @@ GroundTruth ground_truth_cached(const GroundTruthInputs& in, const GroundTruthCo
     gt.from_cache = true;
     return gt;
   }
-  gt = compute_ground_truth(in, config);
+  gt = compute_ground_truth(in, config, progress);
   try {
     store(gt, key, file);
   } catch (const std::filesystem::filesystem_error&) {

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "oto/sim/json_writer.hpp"
+#include "oto/json/writer.hpp"
 #include "oto/sim/simulation.hpp"
 
 namespace oto::sim {
@@ -18,7 +18,7 @@ struct RunIdentity {
 };
 
 // Summary keys fixed by the simulator (later work adds keys, never renames).
-JsonObject make_summary(const RunIdentity& id, const RunResult& result);
+json::Object make_summary(const RunIdentity& id, const RunResult& result);
 
 class RunOutput {
  public:

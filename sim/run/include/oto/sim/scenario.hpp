@@ -20,7 +20,7 @@ class Scenario {
   Scenario(const std::filesystem::path& world_yaml, const RunConfig& config);
 
   // Computes (or loads from cache_dir) the ground truth; call once before runs.
-  const GroundTruth& ground_truth(const std::filesystem::path& cache_dir);
+  const GroundTruth& ground_truth(const std::filesystem::path& cache_dir, const GroundTruthProgress& progress = {});
 
   const WorldSpec& spec() const { return spec_; }
   const RunConfig& config() const { return config_; }

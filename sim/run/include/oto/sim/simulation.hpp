@@ -4,6 +4,7 @@
 // the stop conditions (robot done, time cap, stuck).
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -75,8 +76,12 @@ struct SimWorld {
   Pose2_5 start;
 };
 
+// Called with each metrics row as it is recorded (at the scan rate), e.g. for progress lines.
+using MetricsObserver = std::function<void(const MetricsRow&)>;
+
 // Runs one episode. seed drives the sensor noise (the only randomness here).
 RunResult run_simulation(const SimWorld& world, const VehicleConfig& vehicle_config,
-                         const SimConfig& config, Robot& robot, uint64_t seed);
+                         const SimConfig& config, Robot& robot, uint64_t seed,
+                         const MetricsObserver& on_metrics = {});
 
 }  // namespace oto::sim

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <vector>
 
 #include "oto/core/voxel_grid.hpp"
@@ -52,13 +53,18 @@ struct GroundTruthInputs {
   Eigen::AlignedBox3d bounds_W;          // exploration bounds
 };
 
-GroundTruth compute_ground_truth(const GroundTruthInputs& in, const GroundTruthConfig& config);
+// How far a computation is: called from one thread with the view poses done
+// and their number (first with 0 done, once the poses are known).
+using GroundTruthProgress = std::function<void(size_t poses_done, size_t poses_total)>;
+
+GroundTruth compute_ground_truth(const GroundTruthInputs& in, const GroundTruthConfig& config,
+                                 const GroundTruthProgress& progress = {});
 
 // Same, but loads the result from cache_dir when one was stored for the same
 // mesh and parameters, and stores it otherwise (atomically). An empty
-// cache_dir disables caching.
+// cache_dir disables caching. progress is called only when it computes.
 GroundTruth ground_truth_cached(const GroundTruthInputs& in, const GroundTruthConfig& config,
-                                const std::filesystem::path& cache_dir);
+                                const std::filesystem::path& cache_dir, const GroundTruthProgress& progress = {});
 
 // Cache key: hash of the mesh and of every parameter that changes the result.
 uint64_t ground_truth_key(const GroundTruthInputs& in, const GroundTruthConfig& config);
