@@ -65,6 +65,14 @@ add_test(NAME cli_provenance COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/provenance.
 add_test(NAME cli_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 oto_test(test_mesh sim/test_mesh.cpp)
 
+# File formats and the programs' shared parts.
+add_executable(test_json_writer io/test_json_writer.cpp)
+target_link_libraries(test_json_writer PRIVATE oto_json nlohmann_json::nlohmann_json GTest::gtest_main oto_warnings)
+gtest_discover_tests(test_json_writer DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+add_executable(test_app_common apps/test_app_common.cpp)
+target_link_libraries(test_app_common PRIVATE oto_app_common GTest::gtest_main oto_warnings)
+gtest_discover_tests(test_app_common DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 add_executable(test_render sim/test_render.cpp)
 target_link_libraries(test_render PRIVATE oto_render PNG::PNG GTest::gtest_main oto_warnings)
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
