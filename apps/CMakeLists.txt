@@ -15,7 +15,7 @@ add_custom_target(oto_build_info_gen
           -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
   BYPRODUCTS ${OTO_BUILD_INFO_CPP}
   COMMENT "Build info (commit, libraries)" VERBATIM)
-add_library(oto_app_common STATIC common/src/cli.cpp common/src/machine.cpp common/src/progress.cpp common/src/provenance.cpp ${OTO_BUILD_INFO_CPP})
+add_library(oto_app_common STATIC common/src/cli.cpp common/src/machine.cpp common/src/progress.cpp common/src/provenance.cpp common/src/world_arg.cpp ${OTO_BUILD_INFO_CPP})
 add_dependencies(oto_app_common oto_build_info_gen)
 target_include_directories(oto_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common/include)
 target_link_libraries(oto_app_common PUBLIC CLI11::CLI11 oto_json PRIVATE OpenSSL::Crypto oto_warnings)
@@ -34,6 +34,7 @@ target_compile_definitions(oto_app_config PRIVATE OTO_SOURCE_DIR="${PROJECT_SOUR
 target_link_libraries(oto_app_config PUBLIC oto_sim oto_planners oto_robot_stack oto_app_common PRIVATE oto_oracle yaml-cpp oto_warnings)
 
 add_executable(oto_explore explore/oto_explore.cpp)
+target_compile_definitions(oto_explore PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(oto_explore PRIVATE oto_app_config oto_sim oto_render oto_oracle oto_planners oto_robot_stack oto_warnings)
 
 # oto_bench: the benchmark harness. It starts oto_explore as child processes
@@ -61,6 +62,7 @@ add_dependencies(oto_bench oto_explore)
 
 # Tools: a world's ground truth, the world generator, the ATSP solver.
 add_executable(oto_groundtruth tools/oto_groundtruth.cpp)
+target_compile_definitions(oto_groundtruth PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(oto_groundtruth PRIVATE oto_sim oto_app_common oto_warnings)
 add_executable(oto_worldgen tools/oto_worldgen.cpp)
 target_link_libraries(oto_worldgen PRIVATE oto_worldgen_lib oto_app_common oto_warnings)

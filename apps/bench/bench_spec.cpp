@@ -5,6 +5,7 @@
 #include "bench_common.hpp"
 #include "bench_json.hpp"
 #include "oto/apps/provenance.hpp"
+#include "oto/apps/world_arg.hpp"
 #include "oto/json/writer.hpp"
 #include "oto/apps/app_common.hpp"
 
@@ -17,10 +18,6 @@ using apps::UsageError;
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-bool is_path(const std::string& given) {
-  return given.find('/') != std::string::npos || ends_with(given, ".yaml");
 }
 
 // Folder names stay portable and unambiguous.
@@ -58,7 +55,7 @@ std::vector<uint64_t> seeds(const BenchSpec& spec) {
 }
 
 std::string world_name(const std::string& given) {
-  return is_path(given) ? fs::path(given).stem().string() : given;
+  return apps::is_world_path(given) ? fs::path(given).stem().string() : given;
 }
 
 std::string variant_label(const std::string& given) {
@@ -73,12 +70,7 @@ std::string variant_label(const std::string& given) {
 World resolve_world(const fs::path& repo, const std::string& given) {
   World w;
   w.name = world_name(given);
-  w.yaml = is_path(given) ? fs::absolute(given) : repo / "worlds" / (given + ".yaml");
-  std::error_code ec;
-  if (!fs::is_regular_file(w.yaml, ec)) {
-    if (is_path(given)) throw UsageError("--worlds: no such world file '" + given + "'");
-    throw UsageError("--worlds: unknown world '" + given + "' (no " + w.yaml.string() + ")");
-  }
+  w.yaml = apps::world_file(given, repo / "worlds", "--worlds");
   if (!plain_name(w.name) || w.name == "logs" || w.name == "plots")
     throw UsageError("--worlds: world name '" + w.name + "' cannot be a folder name here");
   return w;

@@ -20,6 +20,7 @@
 #include "oto/apps/cli.hpp"
 #include "oto/apps/progress.hpp"
 #include "oto/apps/provenance.hpp"
+#include "oto/apps/world_arg.hpp"
 #include "oto/sim/errors.hpp"
 #include "oto/sim/regions.hpp"
 #include "oto/sim/render.hpp"
@@ -57,7 +58,9 @@ void list_methods() {
 std::optional<Args> parse(int argc, char** argv, int& exit_code) {
   Args a;
   auto app = apps::make_command_line("oto_explore", "One exploration run on one world, written to a new folder.");
-  app->add_option("--world", a.world, "The world (a world YAML file)")->type_name("FILE.yaml")->required();
+  std::string world;
+  app->add_option("--world", world, "The world: a world YAML file, or the name of one in worlds/")
+      ->type_name("FILE.yaml|NAME")->required();
   apps::add_out_option(*app, a.out, "The run's folder: a new one, or (with --replace) an earlier run's")->required();
   app->add_flag("--replace", a.replace, "Replace the earlier run in --out");
   app->add_option("--method", a.method, "The exploration method (--list-methods lists them)")->capture_default_str();
@@ -91,6 +94,7 @@ std::optional<Args> parse(int argc, char** argv, int& exit_code) {
     return std::nullopt;
   }
   a.render = !no_render;
+  a.world = apps::world_file(world, apps::default_worlds_dir(OTO_SOURCE_DIR), "--world");
   const apps::Method* method = apps::find_method(a.method);
   if (!method)
     throw apps::UsageError("--method: unknown method '" + a.method + "' (available: " + apps::method_names() + ")");

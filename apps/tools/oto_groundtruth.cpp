@@ -9,6 +9,7 @@
 
 #include "oto/apps/app_common.hpp"
 #include "oto/apps/cli.hpp"
+#include "oto/apps/world_arg.hpp"
 #include "oto/sim/errors.hpp"
 #include "oto/json/writer.hpp"
 #include "oto/sim/scenario.hpp"
@@ -18,16 +19,19 @@ namespace {
 using namespace oto;
 
 int run(int argc, char** argv) {
-  std::filesystem::path world, cache = apps::default_cache_dir();
+  std::string world;
+  std::filesystem::path cache = apps::default_cache_dir();
   std::vector<std::filesystem::path> configs;
   auto app = apps::make_command_line("oto_groundtruth",
                                      "Computes (or loads from the cache) a world's ground truth and prints its size "
                                      "as JSON.");
-  app->add_option("--world", world, "The world (a world YAML file)")->type_name("FILE.yaml")->required();
+  app->add_option("--world", world, "The world: a world YAML file, or the name of one in worlds/")
+      ->type_name("FILE.yaml|NAME")->required();
   apps::add_config_option(*app, configs);
   apps::add_cache_dir_option(*app, cache);
   if (const auto rc = apps::parse_command_line(*app, argc, argv)) return *rc;
-  sim::Scenario scenario(world, sim::load_run_config(configs));
+  sim::Scenario scenario(apps::world_file(world, apps::default_worlds_dir(OTO_SOURCE_DIR), "--world"),
+                         sim::load_run_config(configs));
   const sim::GroundTruth& gt = scenario.ground_truth(cache);
   const Eigen::Vector3f size = scenario.mesh().bounds().sizes();
   const double voxel = gt.grid.voxel_m();
