@@ -16,8 +16,7 @@ vehicle:
   body:
     footprint_radius_m: 0.3  # CMU vehicle: 0.6 x 0.6 m
     height_m: 1.0
-    ground_clearance_m: 0.15
-    max_step_m: 0.25
+    max_step_m: 0.25         # climbed; taller is an obstacle (the body starts here)
     max_slope_deg: 20.0
 sim:
   vehicle_rate_hz: 50.0

@@ -64,6 +64,7 @@ add_test(NAME cli_help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/help.sh ${CMAKE_B
 add_test(NAME cli_provenance COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/provenance.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_determinism COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 oto_test(test_mesh sim/test_mesh.cpp)
+oto_test(test_terrain sim/test_terrain.cpp)
 
 # File formats and the programs' shared parts.
 add_executable(test_json_writer io/test_json_writer.cpp)

@@ -60,26 +60,38 @@ TEST(Raycaster, BatchMatchesSingleAndCountsMisses) {
   EXPECT_EQ(misses, 19);
 }
 
-TEST(Raycaster, CapsuleProximity) {
+TEST(Raycaster, CylinderProximity) {
   const TriangleMesh room = testing::box_room(10, 8, 3);
   const Raycaster caster(room);
-  // Vertical capsule 0.3 m from the x=0 wall with radius 0.29: free; 0.31: touches.
-  EXPECT_FALSE(caster.capsule_hits({0.3f, 4, 0.5f}, {0.3f, 4, 1.5f}, 0.29f));
-  EXPECT_TRUE(caster.capsule_hits({0.3f, 4, 0.5f}, {0.3f, 4, 1.5f}, 0.31f));
-  // Segment crossing the floor: distance 0.
-  EXPECT_TRUE(caster.capsule_hits({5, 4, -0.5f}, {5, 4, 0.5f}, 0.01f));
+  // A cylinder 0.3 m from the x = 0 wall: radius 0.29 is free, 0.31 touches.
+  EXPECT_FALSE(caster.cylinder_hits({0.3f, 4, 0.5f}, 1.0f, 0.29f));
+  EXPECT_TRUE(caster.cylinder_hits({0.3f, 4, 0.5f}, 1.0f, 0.31f));
+  // Its bottom 1 mm above the floor: free; reaching below it: touches.
+  EXPECT_FALSE(caster.cylinder_hits({5, 4, 0.001f}, 1.0f, 0.3f));
+  EXPECT_TRUE(caster.cylinder_hits({5, 4, -0.01f}, 1.0f, 0.3f));
+  // Up to 1 mm below the ceiling (z = 3): free; through it: touches.
+  EXPECT_FALSE(caster.cylinder_hits({5, 4, 1.0f}, 1.999f, 0.3f));
+  EXPECT_TRUE(caster.cylinder_hits({5, 4, 1.0f}, 2.01f, 0.3f));
 }
 
-TEST(SegmentTriangleDistance, AnalyticCases) {
-  const Eigen::Vector3f a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
-  // Above the interior.
-  EXPECT_NEAR(segment_triangle_distance_sq({0.2f, 0.2f, 1}, {0.2f, 0.2f, 2}, a, b, c), 1.0f, 1e-6);
-  // Parallel to an edge, beside it.
-  EXPECT_NEAR(segment_triangle_distance_sq({0, -0.5f, 0}, {1, -0.5f, 0}, a, b, c), 0.25f, 1e-6);
-  // Piercing.
-  EXPECT_NEAR(segment_triangle_distance_sq({0.2f, 0.2f, -1}, {0.2f, 0.2f, 1}, a, b, c), 0.0f, 1e-9);
-  // Skew against the hypotenuse: closest at (0.5, 0.5, 0) vs (1, 1, 0)-ish line.
-  EXPECT_NEAR(segment_triangle_distance_sq({1, 1, -1}, {1, 1, 1}, a, b, c), 0.5f, 1e-6);
+TEST(TriangleMeetsVerticalCylinder, AnalyticCases) {
+  const Eigen::Vector2f centre(0, 0);
+  // A horizontal triangle under the disc's centre: inside the height range
+  // or not (its plane at z = 0.5).
+  const Eigen::Vector3f a(-1, -1, 0.5f), b(2, -1, 0.5f), c(-1, 2, 0.5f);
+  EXPECT_TRUE(triangle_meets_vertical_cylinder(a, b, c, centre, 0.1f, 0.0f, 1.0f));
+  EXPECT_FALSE(triangle_meets_vertical_cylinder(a, b, c, centre, 0.1f, 0.6f, 1.0f));
+  // Far from the disc, then an edge passing at 0.3 m: radius 0.29 misses, 0.31 meets.
+  EXPECT_FALSE(triangle_meets_vertical_cylinder({5, 5, 0.5f}, {6, 5, 0.5f}, {5, 6, 0.5f}, centre, 1.0f, 0, 1));
+  const Eigen::Vector3f d(0.3f, -1, 0), e(0.3f, 1, 0), f(0.3f, 0, 2);  // a vertical wall at x = 0.3
+  EXPECT_FALSE(triangle_meets_vertical_cylinder(d, e, f, centre, 0.29f, 0.2f, 0.8f));
+  EXPECT_TRUE(triangle_meets_vertical_cylinder(d, e, f, centre, 0.31f, 0.2f, 0.8f));
+  // The wall's triangle reaches z = 2 only at its apex (x = 0.3, y = 0):
+  // a thin slice near the top meets the disc only close to y = 0.
+  EXPECT_TRUE(triangle_meets_vertical_cylinder(d, e, f, centre, 0.31f, 1.9f, 2.5f));
+  EXPECT_FALSE(triangle_meets_vertical_cylinder(d, e, f, {0, 0.5f}, 0.31f, 1.9f, 2.5f));
+  // A step's top face wholly below the cylinder's bottom: no contact.
+  EXPECT_FALSE(triangle_meets_vertical_cylinder({-1, -1, 0.2f}, {1, -1, 0.2f}, {0, 1, 0.2f}, centre, 0.3f, 0.251f, 1.0f));
 }
 
 }  // namespace

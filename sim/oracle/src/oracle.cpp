@@ -209,13 +209,18 @@ struct RouteGround {
   const Terrain& terrain;
 };
 
-// Whether the body fits at every sample along the straight segment a-b (base
-// z interpolated: the segment lies on the graph's surface).
+// Whether the vehicle can drive the straight segment a-b: it stands (by its
+// own rule, Terrain::place) at every sample, each from the height of the one before.
 bool body_fits_along(const Terrain& terrain, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                      double sample_m) {
   const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / sample_m)));
-  for (int s = 1; s < steps; ++s)
-    if (terrain.body_collides(a + (b - a) * (static_cast<double>(s) / steps))) return false;
+  double z = a.z();
+  for (int s = 1; s < steps; ++s) {
+    const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(s) / steps);
+    const PlacementResult placed = terrain.place(p.x(), p.y(), z);
+    if (placed.status != Placement::kOk) return false;
+    z = placed.ground_z;
+  }
   return true;
 }
 

@@ -12,17 +12,17 @@ Scenario::Scenario(const std::filesystem::path& world_yaml, const RunConfig& con
   terrain_ = std::make_unique<Terrain>(*caster_, config_.vehicle.body);
   lidar_ = std::make_unique<Lidar>(config_.lidar);
 
-  // The start must stand on walkable ground (within one step of the given z)
-  // and the body must fit there.
+  // The vehicle must be able to stand at the start (the vehicle's own rule,
+  // within one step of the given z), and not inside a solid.
   const std::string file = spec_.yaml_path.string();
   const Eigen::Vector3d p = spec_.start.position_W;
-  const double step = config_.vehicle.body.max_step_m;
-  const auto ground = terrain_->ground_below(p.x(), p.y(), p.z() + step, 2.0 * step);
-  if (!ground || !ground->walkable)
+  const PlacementResult placed = terrain_->place(p.x(), p.y(), p.z());
+  if (placed.status == Placement::kNoGround || placed.status == Placement::kTooSteep ||
+      placed.status == Placement::kStepTooLarge)
     throw InputError(file, "start.position_m", "start pose is not above walkable ground");
   start_ = spec_.start;
-  start_.position_W.z() = ground->z;
-  if (terrain_->body_collides(start_.position_W) || terrain_->inside_solid(start_.position_W))
+  start_.position_W.z() = placed.ground_z;
+  if (placed.status == Placement::kCollision || terrain_->inside_solid(start_.position_W))
     throw InputError(file, "start.position_m", "start pose is inside an obstacle");
 }
 

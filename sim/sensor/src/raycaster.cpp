@@ -2,11 +2,13 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
-#include "geometry_distance.hpp"
+#include "cylinder_overlap.hpp"
 
 namespace oto::sim {
 
@@ -17,19 +19,19 @@ void throw_on_error(void* /*user*/, RTCError code, const char* message) {
                            (message ? message : ""));
 }
 
-struct CapsuleQuery {
+struct CylinderQuery {
   const TriangleMesh* mesh;
-  Eigen::Vector3f a;
-  Eigen::Vector3f b;
-  float radius_sq;
+  Eigen::Vector2f centre;
+  float radius, z_low, z_high;
   bool hit = false;
 };
 
-bool capsule_query_callback(RTCPointQueryFunctionArguments* args) {
-  auto* q = static_cast<CapsuleQuery*>(args->userPtr);
+bool cylinder_query_callback(RTCPointQueryFunctionArguments* args) {
+  auto* q = static_cast<CylinderQuery*>(args->userPtr);
   const auto& tri = q->mesh->triangles[args->primID];
   const auto& v = q->mesh->vertices_W;
-  if (segment_triangle_distance_sq(q->a, q->b, v[tri[0]], v[tri[1]], v[tri[2]]) < q->radius_sq) {
+  if (geometry::triangle_meets_vertical_cylinder(v[tri[0]], v[tri[1]], v[tri[2]], q->centre, q->radius, q->z_low,
+                                                 q->z_high)) {
     q->hit = true;
     args->query->radius = 0.0f;  // shrink the query to stop traversal early
     return true;
@@ -67,7 +69,7 @@ Raycaster::Raycaster(const TriangleMesh& mesh) : mesh_(mesh), impl_(std::make_un
                                                             mesh.triangles.size()));
   for (size_t i = 0; i < mesh.triangles.size(); ++i)
     for (int k = 0; k < 3; ++k) ib[3 * i + k] = mesh.triangles[i][k];
-  rtcSetGeometryPointQueryFunction(geom, capsule_query_callback);
+  rtcSetGeometryPointQueryFunction(geom, cylinder_query_callback);
   rtcCommitGeometry(geom);
   rtcAttachGeometry(impl_->scene, geom);
   rtcReleaseGeometry(geom);
@@ -145,26 +147,24 @@ void Raycaster::cast_batch(const Eigen::Vector3f& origin_W, std::span<const Eige
   }
 }
 
-bool Raycaster::capsule_hits(const Eigen::Vector3f& a_W, const Eigen::Vector3f& b_W,
-                             float radius_m) const {
-  CapsuleQuery q{&mesh_, a_W, b_W, radius_m * radius_m};
-  const Eigen::Vector3f mid = 0.5f * (a_W + b_W);
+bool Raycaster::cylinder_hits(const Eigen::Vector3f& base_W, float height_m, float radius_m) const {
+  CylinderQuery q{&mesh_, base_W.head<2>(), radius_m, base_W.z(), base_W.z() + height_m};
   alignas(16) RTCPointQuery query;
-  query.x = mid.x();
-  query.y = mid.y();
-  query.z = mid.z();
+  query.x = base_W.x();
+  query.y = base_W.y();
+  query.z = base_W.z() + 0.5f * height_m;
   query.time = 0.0f;
-  query.radius = 0.5f * (b_W - a_W).norm() + radius_m;
+  // The sphere round the cylinder: Embree offers every triangle whose bounds meet it.
+  query.radius = std::sqrt(radius_m * radius_m + 0.25f * height_m * height_m);
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(impl_->scene, &query, &context, nullptr, &q);
   return q.hit;
 }
 
-float segment_triangle_distance_sq(const Eigen::Vector3f& p0, const Eigen::Vector3f& p1,
-                                   const Eigen::Vector3f& a, const Eigen::Vector3f& b,
-                                   const Eigen::Vector3f& c) {
-  return geometry::segment_triangle_distance_sq(p0, p1, a, b, c);
+bool triangle_meets_vertical_cylinder(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
+                                      const Eigen::Vector2f& centre, float radius, float z_low, float z_high) {
+  return geometry::triangle_meets_vertical_cylinder(a, b, c, centre, radius, z_low, z_high);
 }
 
 }  // namespace oto::sim

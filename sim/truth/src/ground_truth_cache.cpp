@@ -89,7 +89,7 @@ bool load(const std::filesystem::path& file, uint64_t key, GroundTruth& gt) {
 
 uint64_t ground_truth_key(const GroundTruthInputs& in, const GroundTruthConfig& config) {
   Hasher h;
-  h.add(uint32_t{1});  // bump when the algorithm changes
+  h.add(uint32_t{2});  // bump when the algorithm changes (2: the footprint's body model)
   h.add(in.mesh_hash);
   for (int a = 0; a < 3; ++a) {
     h.add(in.start_W[a]);
@@ -110,7 +110,6 @@ uint64_t ground_truth_key(const GroundTruthInputs& in, const GroundTruthConfig& 
   const BodyConfig& b = in.terrain->config();
   h.add(b.footprint_radius_m);
   h.add(b.height_m);
-  h.add(b.ground_clearance_m);
   h.add(b.max_step_m);
   h.add(b.max_slope_deg);
   return h.value();

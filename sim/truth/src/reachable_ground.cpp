@@ -5,16 +5,18 @@
 #include <deque>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <queue>
+#include <unordered_map>
 
 namespace oto::sim {
 
 namespace {
 
-// Walkable surfaces in one column of the ground grid, top to bottom.
+// The surfaces of one column of the ground grid the fill has stood on.
 struct Column {
   std::vector<float> z;
-  std::vector<int> node;  // node id once visited, -1 before
+  std::vector<int> node;
 };
 
 class ReachableFill {
@@ -25,12 +27,12 @@ class ReachableFill {
     nx_ = static_cast<int>(std::ceil(bounds_W.sizes().x() / cell_m));
     ny_ = static_cast<int>(std::ceil(bounds_W.sizes().y() / cell_m));
     columns_.resize(static_cast<size_t>(nx_) * ny_);
-    scanned_.assign(columns_.size(), 0);
   }
 
-  // Breadth-first fill from the start over 8-connected cells whose walkable
-  // surfaces differ by at most one step and where the body fits. Nodes leave
-  // the queue in id order, so each one's neighbours are appended as its row.
+  // Breadth-first fill from the start over 8-connected cells: a cell's
+  // surface is where the vehicle stands at its centre coming from a
+  // neighbour (Terrain::place, the vehicle's own rule). Nodes leave the queue
+  // in id order, so each one's neighbours are appended as its row.
   ReachableGround run() {
     ReachableGround g;
     g.cell_m = cell_m_;
@@ -42,9 +44,9 @@ class ReachableFill {
     const int sy = static_cast<int>((start_W_.y() - b.min().y()) / cell_m_);
     std::deque<int> open;
     g.neighbour_begin = {0};
-    const int s = pick(sx, sy, start_W_.z());
-    if (s >= 0) visit(sx, sy, s, g, open);
-    const double max_step = terrain_.config().max_step_m;
+    if (inside(sx, sy)) {
+      if (const auto z = stand(sx, sy, start_W_.z())) node_for(sx, sy, *z, g, open);
+    }
     while (!open.empty()) {
       const int id = open.front();
       open.pop_front();
@@ -53,12 +55,9 @@ class ReachableFill {
       for (int dy = -1; dy <= 1; ++dy) {
         for (int dx = -1; dx <= 1; ++dx) {
           if ((dx == 0 && dy == 0) || !inside(ix + dx, iy + dy)) continue;
-          const int k = pick(ix + dx, iy + dy, z);
-          if (k < 0) continue;
-          Column& c = column(ix + dx, iy + dy);
-          if (std::abs(c.z[k] - z) > max_step) continue;
-          if (c.node[k] == -1) visit(ix + dx, iy + dy, k, g, open);
-          g.neighbours.push_back(c.node[k]);
+          const auto z_next = stand(ix + dx, iy + dy, z);
+          if (!z_next) continue;
+          g.neighbours.push_back(node_for(ix + dx, iy + dy, *z_next, g, open));
         }
       }
       g.neighbour_begin.push_back(static_cast<uint32_t>(g.neighbours.size()));
@@ -69,49 +68,39 @@ class ReachableFill {
   }
 
  private:
+  // Surfaces closer than this in one column are one surface.
+  static constexpr double kSameSurface_m = 0.05;
+
   bool inside(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < nx_ && iy < ny_; }
   Column& column(int ix, int iy) { return columns_[static_cast<size_t>(iy) * nx_ + ix]; }
   Eigen::Vector2d centre(int ix, int iy) const {
     return bounds_W_.min().head<2>() + Eigen::Vector2d(ix + 0.5, iy + 0.5) * cell_m_;
   }
 
-  // Index of the surface in the column closest to z (within one step), else -1.
-  int pick(int ix, int iy, double z) {
-    if (!inside(ix, iy)) return -1;
-    ensure_scanned(ix, iy);
-    const Column& c = column(ix, iy);
-    int best = -1;
-    double best_dz = terrain_.config().max_step_m + 1e-6;
-    for (size_t k = 0; k < c.z.size(); ++k) {
-      const double dz = std::abs(c.z[k] - z);
-      if (dz <= best_dz) {
-        best_dz = dz;
-        best = static_cast<int>(k);
-      }
-    }
-    return best;
+  // Where the vehicle stands at the cell's centre coming from height z_from;
+  // remembered per cell and centimetre of z_from (most neighbours of a floor
+  // come from the same height).
+  std::optional<double> stand(int ix, int iy, double z_from) {
+    const int64_t z_cm = std::llround(z_from * 100.0);
+    const uint64_t key = (static_cast<uint64_t>(iy) * nx_ + ix) << 24 ^ static_cast<uint64_t>(z_cm & 0xFFFFFF);
+    const auto it = placed_.find(key);
+    if (it != placed_.end() && it->second.first == z_cm) return it->second.second;
+    const Eigen::Vector2d p = centre(ix, iy);
+    const PlacementResult r = terrain_.place(p.x(), p.y(), z_from);
+    const std::optional<double> z = r.status == Placement::kOk ? std::optional<double>(r.ground_z) : std::nullopt;
+    placed_[key] = {z_cm, z};
+    return z;
   }
 
-  // Casts down through the column and keeps every walkable surface whose
-  // position the body fits on (node validity is the vehicle's own test).
-  void ensure_scanned(int ix, int iy) {
-    uint8_t& done = scanned_[static_cast<size_t>(iy) * nx_ + ix];
-    if (done) return;
-    done = 1;
+  // The node of the cell's surface at z (a new one if the fill has not stood there).
+  int node_for(int ix, int iy, double z, ReachableGround& g, std::deque<int>& open) {
     Column& c = column(ix, iy);
-    const Eigen::Vector2d p = centre(ix, iy);
-    double z_from = bounds_W_.max().z() + 0.5;
-    const double z_floor = bounds_W_.min().z();
-    while (z_from > z_floor) {
-      const auto g = terrain_.ground_below(p.x(), p.y(), z_from, z_from - z_floor);
-      if (!g) break;
-      const bool duplicate = !c.z.empty() && c.z.back() - g->z < 0.05;
-      if (g->walkable && !duplicate && !terrain_.body_collides({p.x(), p.y(), g->z})) {
-        c.z.push_back(static_cast<float>(g->z));
-        c.node.push_back(-1);
-      }
-      z_from = g->z - 1e-3;
-    }
+    for (size_t k = 0; k < c.z.size(); ++k)
+      if (std::abs(c.z[k] - z) < kSameSurface_m) return c.node[k];
+    c.z.push_back(static_cast<float>(z));
+    c.node.push_back(-1);
+    visit(ix, iy, static_cast<int>(c.z.size()) - 1, g, open);
+    return c.node.back();
   }
 
   void visit(int ix, int iy, int k, ReachableGround& g, std::deque<int>& open) {
@@ -176,7 +165,7 @@ class ReachableFill {
   double cell_m_;
   int nx_ = 0, ny_ = 0;
   std::vector<Column> columns_;
-  std::vector<uint8_t> scanned_;
+  std::unordered_map<uint64_t, std::pair<int64_t, std::optional<double>>> placed_;
 };
 
 }  // namespace

@@ -1,6 +1,9 @@
 #include "oto/sim/terrain.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "oto/sim/errors.hpp"
@@ -10,10 +13,9 @@ namespace oto::sim {
 void BodyConfig::validate() const {
   if (!(footprint_radius_m > 0.0 && footprint_radius_m < 5.0))
     throw ConfigValueError("footprint_radius_m", "must be in (0, 5)");
-  if (!(ground_clearance_m >= 0.0 && ground_clearance_m < height_m))
-    throw ConfigValueError("ground_clearance_m", "must be in [0, height_m)");
   if (!(height_m > 0.0 && height_m < 10.0)) throw ConfigValueError("height_m", "must be in (0, 10)");
-  if (!(max_step_m > 0.0 && max_step_m <= 1.0)) throw ConfigValueError("max_step_m", "must be in (0, 1]");
+  if (!(max_step_m > 0.0 && max_step_m <= 1.0 && max_step_m < height_m))
+    throw ConfigValueError("max_step_m", "must be in (0, 1] and below height_m");
   if (!(max_slope_deg > 0.0 && max_slope_deg < 80.0))
     throw ConfigValueError("max_slope_deg", "must be in (0, 80)");
 }
@@ -45,13 +47,11 @@ std::optional<Terrain::Ground> Terrain::ground_below(double x, double y, double 
 }
 
 bool Terrain::body_collides(const Eigen::Vector3d& base_W) const {
-  const double r = config_.footprint_radius_m;
-  // Capsule axis ends so that the capsule spans [clearance, height] in z.
-  const double z_lo = config_.ground_clearance_m + r;
-  const double z_hi = std::max(z_lo, config_.height_m - r);
-  const Eigen::Vector3f base = base_W.cast<float>();
-  return caster_.capsule_hits(base + Eigen::Vector3f(0, 0, z_lo), base + Eigen::Vector3f(0, 0, z_hi),
-                              static_cast<float>(r));
+  // A hair above the step height: the top of a step of exactly max_step_m is climbed.
+  constexpr double kEps = 1e-3;
+  const Eigen::Vector3f bottom = (base_W + Eigen::Vector3d(0, 0, config_.max_step_m + kEps)).cast<float>();
+  return caster_.cylinder_hits(bottom, static_cast<float>(config_.height_m - config_.max_step_m - kEps),
+                               static_cast<float>(config_.footprint_radius_m));
 }
 
 bool Terrain::inside_solid(const Eigen::Vector3d& base_W) const {
@@ -71,14 +71,54 @@ bool Terrain::inside_solid(const Eigen::Vector3d& base_W) const {
   return hits >= 20 && back >= 0.9 * hits;  // 26 directions in all
 }
 
+namespace {
+
+// The supported rim points surround the centre: no angular gap of half a turn
+// or more between neighbouring supported points.
+bool surrounds_centre(const std::array<bool, Terrain::kSupportSamples>& supported) {
+  int first = -1, previous = -1, widest = 0;
+  for (int i = 0; i < Terrain::kSupportSamples; ++i) {
+    if (!supported[i]) continue;
+    if (first < 0) first = i;
+    if (previous >= 0) widest = std::max(widest, i - previous);
+    previous = i;
+  }
+  if (first < 0) return false;
+  widest = std::max(widest, first + Terrain::kSupportSamples - previous);  // across the wrap
+  return 2 * widest < Terrain::kSupportSamples;
+}
+
+}  // namespace
+
 PlacementResult Terrain::place(double x, double y, double z_prev) const {
-  const double step = config_.max_step_m;
-  const auto ground = ground_below(x, y, z_prev + step, 2.0 * step + 1e-3);
-  if (!ground) return {Placement::kNoGround, 0.0};
-  if (std::abs(ground->z - z_prev) > step) return {Placement::kStepTooLarge, 0.0};
-  if (!ground->walkable) return {Placement::kTooSteep, 0.0};
-  if (body_collides(Eigen::Vector3d(x, y, ground->z))) return {Placement::kCollision, 0.0};
-  return {Placement::kOk, ground->z};
+  const double step = config_.max_step_m, r = config_.footprint_radius_m;
+  // Each sample searches [z_prev - step, z_prev + step] (and a hair below).
+  const double z_from = z_prev + step, drop = 2.0 * step + 1e-3;
+  const auto centre = ground_below(x, y, z_from, drop);
+  std::array<bool, kSupportSamples> supported{};
+  double rim_top = -std::numeric_limits<double>::infinity();
+  double lowest = centre ? centre->z : std::numeric_limits<double>::infinity();
+  double highest = centre ? centre->z : -std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kSupportSamples; ++i) {
+    const double a = i * 2.0 * std::numbers::pi / kSupportSamples;
+    const auto g = ground_below(x + r * std::cos(a), y + r * std::sin(a), z_from, drop);
+    if (!g) continue;
+    supported[i] = true;
+    rim_top = std::max(rim_top, g->z);
+    lowest = std::min(lowest, g->z);
+    highest = std::max(highest, g->z);
+  }
+  double base_z = 0.0;
+  if (centre) {
+    base_z = centre->z;
+    if (!centre->walkable && highest - lowest > step) return {Placement::kTooSteep, 0.0};
+  } else {
+    if (!surrounds_centre(supported)) return {Placement::kNoGround, 0.0};
+    base_z = rim_top;  // bridging a hole, on the highest support
+  }
+  if (std::abs(base_z - z_prev) > step + 1e-3) return {Placement::kStepTooLarge, 0.0};
+  if (body_collides(Eigen::Vector3d(x, y, base_z))) return {Placement::kCollision, 0.0};
+  return {Placement::kOk, base_z};
 }
 
 }  // namespace oto::sim

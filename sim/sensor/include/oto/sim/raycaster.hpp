@@ -37,9 +37,9 @@ class Raycaster {
   void cast_batch(const Eigen::Vector3f& origin_W, std::span<const Eigen::Vector3f> dirs_W,
                   float t_near, float t_far, std::span<float> t_out) const;
 
-  // True if any triangle comes closer than radius_m to the segment a-b
-  // (i.e. a capsule of that radius around the segment touches the mesh).
-  bool capsule_hits(const Eigen::Vector3f& a_W, const Eigen::Vector3f& b_W, float radius_m) const;
+  // True if any triangle meets the vertical cylinder of radius_m standing on
+  // base_W (the centre of its bottom disc) with height_m (boundaries included).
+  bool cylinder_hits(const Eigen::Vector3f& base_W, float height_m, float radius_m) const;
 
  private:
   struct Impl;
@@ -47,9 +47,9 @@ class Raycaster {
   std::unique_ptr<Impl> impl_;
 };
 
-// Squared distance between segment p0-p1 and triangle (a, b, c). Exposed for tests.
-float segment_triangle_distance_sq(const Eigen::Vector3f& p0, const Eigen::Vector3f& p1,
-                                   const Eigen::Vector3f& a, const Eigen::Vector3f& b,
-                                   const Eigen::Vector3f& c);
+// Whether triangle (a, b, c) meets the vertical cylinder of the disc (centre,
+// radius) between z_low and z_high. Exposed for tests.
+bool triangle_meets_vertical_cylinder(const Eigen::Vector3f& a, const Eigen::Vector3f& b, const Eigen::Vector3f& c,
+                                      const Eigen::Vector2f& centre, float radius, float z_low, float z_high);
 
 }  // namespace oto::sim

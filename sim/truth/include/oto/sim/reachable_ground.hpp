@@ -1,7 +1,7 @@
 #pragma once
 // The reachable ground as a graph: cells of the walkable surface the vehicle
-// can reach from the start (flood fill over 8-connected cells, steps of at
-// most max_step, body fits at the cell centre), with their 8-neighbour
+// can reach from the start (flood fill over 8-connected cells; at each cell
+// centre the vehicle stands by its own rule, Terrain::place), with their 8-neighbour
 // adjacency, the view poses the ground truth scans from, and the searches the
 // known-map oracle runs on it. Simulator side: built from the TRUE mesh.
 
