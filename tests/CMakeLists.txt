@@ -126,6 +126,13 @@ add_executable(test_robot_stack nav/test_robot_stack.cpp)
 target_link_libraries(test_robot_stack PRIVATE oto_robot_stack GTest::gtest_main oto_warnings)
 gtest_discover_tests(test_robot_stack DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+add_executable(test_terrain_map nav/test_terrain_map.cpp)
+target_link_libraries(test_terrain_map PRIVATE oto_nav GTest::gtest_main oto_warnings)
+gtest_discover_tests(test_terrain_map DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+add_executable(test_local_planner nav/test_local_planner.cpp)
+target_link_libraries(test_local_planner PRIVATE oto_nav GTest::gtest_main oto_warnings)
+gtest_discover_tests(test_local_planner DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 # Methods through the registry (the example planner on mini).
 add_executable(test_methods_mini scenario/test_methods_mini.cpp)
 target_link_libraries(test_methods_mini PRIVATE oto_app_config GTest::gtest_main oto_warnings)

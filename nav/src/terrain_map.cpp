@@ -1,0 +1,140 @@
+#include "oto/nav/terrain_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace oto::nav {
+
+void TerrainMap::Config::validate() const {
+  auto require = [](bool ok, const char* key, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string(key) + ": " + what);
+  };
+  require(point_voxel_m > 0 && point_voxel_m <= 1, "point_voxel_m", "must be in (0, 1]");
+  require(decay_time_s >= 0, "decay_time_s", "must be >= 0");
+  require(no_decay_radius_m >= 0, "no_decay_radius_m", "must be >= 0");
+  require(keep_radius_m > 0 && keep_radius_m <= 50, "keep_radius_m", "must be in (0, 50]");
+  require(min_rel_z_m < max_rel_z_m, "min_rel_z_m", "must be below max_rel_z_m");
+  require(rel_z_per_m >= 0, "rel_z_per_m", "must be >= 0");
+  require(cell_m > 0 && cell_m <= 2, "cell_m", "must be in (0, 2]");
+  require(cells >= 3 && cells <= 501 && cells % 2 == 1, "cells", "must be odd, in [3, 501]");
+  require(ground_quantile >= 0 && ground_quantile <= 1, "ground_quantile", "must be in [0, 1]");
+  require(vehicle_height_m > 0, "vehicle_height_m", "must be > 0");
+  require(min_cell_points >= 1, "min_cell_points", "must be >= 1");
+}
+
+TerrainMap::TerrainMap(const Config& config) : config_(config) {
+  config_.validate();
+  const size_t n = static_cast<size_t>(config_.cells) * config_.cells;
+  ground_z_.assign(n, 0.0f);
+  counts_.assign(n, 0);
+}
+
+int TerrainMap::cell_index(const Eigen::Vector2d& p_W) const {
+  const int half = config_.cells / 2;
+  const Eigen::Vector2d rel = (p_W - grid_centre_W_) / config_.cell_m;
+  const int ix = static_cast<int>(std::floor(rel.x() + 0.5)) + half;
+  const int iy = static_cast<int>(std::floor(rel.y() + 0.5)) + half;
+  if (ix < 0 || iy < 0 || ix >= config_.cells || iy >= config_.cells) return -1;
+  return iy * config_.cells + ix;
+}
+
+void TerrainMap::insert(const Scan& scan, const Pose2_5& base_W) {
+  const Eigen::Vector2d base_xy = base_W.position_W.head<2>();
+  if (!started_) {
+    started_ = true;
+    start_W_ = base_xy;
+  }
+  if ((base_xy - start_W_).norm() >= config_.no_decay_radius_m) moved_away_ = true;
+  const double sensor_z = scan.origin_W.z();
+  for (const Eigen::Vector3f& p : scan.points_W) {
+    const double dis = (p.head<2>().cast<double>() - base_xy).norm();
+    const double rel_z = p.z() - sensor_z;
+    if (dis < config_.keep_radius_m && rel_z > config_.min_rel_z_m - config_.rel_z_per_m * dis &&
+        rel_z < config_.max_rel_z_m + config_.rel_z_per_m * dis)
+      stored_.push_back({p, scan.stamp_s});
+  }
+  thin_and_decay(base_W, scan.stamp_s);
+  grid_centre_W_ = base_xy;
+  compute_ground(sensor_z);
+  // The points of the map with their height above the ground.
+  points_.clear();
+  for (const Stored& s : stored_) {
+    const double rel_z = s.p_W.z() - sensor_z;
+    if (rel_z <= config_.min_rel_z_m || rel_z >= config_.max_rel_z_m) continue;
+    const int c = cell_index(s.p_W.head<2>().cast<double>());
+    if (c < 0 || counts_[c] < config_.min_cell_points) continue;
+    const float h = s.p_W.z() - ground_z_[c];
+    if (h >= 0.0f && h < config_.vehicle_height_m) points_.push_back({s.p_W, h});
+  }
+  if (config_.no_ground_is_obstacle && moved_away_) {
+    const int half = config_.cells / 2;
+    for (int iy = 0; iy < config_.cells; ++iy)
+      for (int ix = 0; ix < config_.cells; ++ix) {
+        if (counts_[iy * config_.cells + ix] >= config_.min_cell_points) continue;
+        const Eigen::Vector2d c = grid_centre_W_ + config_.cell_m * Eigen::Vector2d(ix - half, iy - half);
+        points_.push_back({Eigen::Vector3f(static_cast<float>(c.x()), static_cast<float>(c.y()),
+                                           static_cast<float>(base_W.position_W.z())),
+                           static_cast<float>(config_.vehicle_height_m)});
+      }
+  }
+}
+
+void TerrainMap::thin_and_decay(const Pose2_5& base_W, double now_s) {
+  const Eigen::Vector2d base_xy = base_W.position_W.head<2>();
+  std::vector<Stored> kept;
+  kept.reserve(stored_.size());
+  for (const Stored& s : stored_) {
+    const double dis = (s.p_W.head<2>().cast<double>() - base_xy).norm();
+    if (dis >= config_.keep_radius_m) continue;
+    if (now_s - s.stamp_s >= config_.decay_time_s && dis >= config_.no_decay_radius_m) continue;
+    kept.push_back(s);
+  }
+  // One point per voxel: the newest (stable sort by voxel, the later one wins).
+  const double inv = 1.0 / config_.point_voxel_m;
+  auto key = [&](const Eigen::Vector3f& p) {
+    const auto q = [&](float v) { return static_cast<int64_t>(std::floor(v * inv)) & 0x1FFFFF; };
+    return (q(p.x()) << 42) | (q(p.y()) << 21) | q(p.z());
+  };
+  std::vector<std::pair<int64_t, uint32_t>> order(kept.size());
+  for (size_t i = 0; i < kept.size(); ++i) order[i] = {key(kept[i].p_W), static_cast<uint32_t>(i)};
+  std::sort(order.begin(), order.end());
+  stored_.clear();
+  for (size_t i = 0; i < order.size(); ++i)
+    if (i + 1 == order.size() || order[i + 1].first != order[i].first) stored_.push_back(kept[order[i].second]);
+}
+
+void TerrainMap::compute_ground(double sensor_z) {
+  const int n = config_.cells;
+  std::vector<std::vector<float>> heights(static_cast<size_t>(n) * n);
+  for (const Stored& s : stored_) {
+    // As CMU: the points between minRelZ and maxRelZ of the sensor make the ground.
+    const double rel_z = s.p_W.z() - sensor_z;
+    if (rel_z <= config_.min_rel_z_m || rel_z >= config_.max_rel_z_m) continue;
+    const int c = cell_index(s.p_W.head<2>().cast<double>());
+    if (c < 0) continue;
+    const int ix = c % n, iy = c / n;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (ix + dx >= 0 && iy + dy >= 0 && ix + dx < n && iy + dy < n)
+          heights[(iy + dy) * n + ix + dx].push_back(s.p_W.z());
+  }
+  for (size_t c = 0; c < heights.size(); ++c) {
+    auto& h = heights[c];
+    counts_[c] = static_cast<int>(h.size());
+    if (h.empty()) continue;
+    const size_t q = std::min(h.size() - 1, static_cast<size_t>(config_.ground_quantile * h.size()));
+    std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(q), h.end());
+    ground_z_[c] = h[q];
+  }
+}
+
+bool TerrainMap::ground_at(const Eigen::Vector2d& p_W, double& z_out) const {
+  const int c = cell_index(p_W);
+  if (c < 0 || counts_[c] < config_.min_cell_points) return false;
+  z_out = ground_z_[c];
+  return true;
+}
+
+}  // namespace oto::nav

@@ -1,0 +1,120 @@
+// The robot's terrain map from synthetic scans: ground from the low
+// quantile, heights above it, decay, and cells without ground.
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "oto/nav/terrain_map.hpp"
+
+namespace oto::nav {
+namespace {
+
+constexpr double kSensorHeight = 0.75;
+
+// A flat floor at z = 0 sampled every 5 cm within radius r of (cx, cy), except
+// inside the box [hx0, hx1] x [hy0, hy1] (a hole), plus a box obstacle's top.
+Scan floor_scan(double cx, double cy, double r, double t, const Eigen::AlignedBox2d& hole = {},
+                const Eigen::AlignedBox3d& box = {}) {
+  Scan s;
+  s.stamp_s = t;
+  s.origin_W = {cx, cy, kSensorHeight};
+  for (double x = cx - r; x <= cx + r; x += 0.05)
+    for (double y = cy - r; y <= cy + r; y += 0.05) {
+      if (std::hypot(x - cx, y - cy) > r) continue;
+      const Eigen::Vector2d p(x, y);
+      if (!hole.isEmpty() && hole.contains(p)) continue;
+      const bool on_box = !box.isEmpty() && box.min().head<2>().x() <= x && x <= box.max().x() &&
+                          box.min().y() <= y && y <= box.max().y();
+      s.points_W.emplace_back(x, y, on_box ? box.max().z() : 0.0);
+    }
+  return s;
+}
+
+Pose2_5 at(double x, double y) { return Pose2_5{{x, y, 0.0}, 0.0}; }
+
+TEST(TerrainMap, GroundIsTheLowQuantileAndABoxStandsAboveIt) {
+  TerrainMap map(TerrainMap::Config{});
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(3.0, -0.2, 0.0), Eigen::Vector3d(3.4, 0.2, 0.3));
+  map.insert(floor_scan(0, 0, 5, 0.0, {}, box), at(0, 0));
+  double z = 1;
+  ASSERT_TRUE(map.ground_at({1.0, 1.0}, z));
+  EXPECT_NEAR(z, 0.0, 1e-6);
+  // The box's rim cells see the floor round it: its top stands 0.3 m above ground.
+  float highest = 0.0f;
+  for (const auto& p : map.points()) {
+    if (std::abs(p.p_W.x() - 3.0f) < 0.06f && std::abs(p.p_W.y()) < 0.15f) highest = std::max(highest, p.height_m);
+    if (std::hypot(p.p_W.x() - 1.0f, p.p_W.y() - 1.0f) < 0.3f) {
+      EXPECT_NEAR(p.height_m, 0.0f, 1e-6f);
+    }
+  }
+  EXPECT_NEAR(highest, 0.3f, 1e-6f);
+}
+
+TEST(TerrainMap, OldPointsDecayExceptNearTheRobot) {
+  TerrainMap::Config c;
+  c.min_cell_points = 1;
+  TerrainMap map(c);
+  Scan s;
+  s.stamp_s = 0.0;
+  s.origin_W = {0, 0, kSensorHeight};
+  s.points_W = {{2.0f, 0.0f, 0.5f}, {6.0f, 0.0f, 0.5f}};  // 2 m and 6 m away
+  map.insert(s, at(0, 0));
+  EXPECT_EQ(map.stored_points(), 2u);
+  Scan empty;
+  empty.origin_W = s.origin_W;
+  empty.stamp_s = 1.9;
+  map.insert(empty, at(0, 0));
+  EXPECT_EQ(map.stored_points(), 2u);
+  empty.stamp_s = 2.1;  // past decay_time_s: the far point goes, the near one stays
+  map.insert(empty, at(0, 0));
+  EXPECT_EQ(map.stored_points(), 1u);
+}
+
+TEST(TerrainMap, PointsAreThinnedToOnePerVoxelTheNewestKept) {
+  TerrainMap map(TerrainMap::Config{});
+  Scan s;
+  s.origin_W = {0, 0, kSensorHeight};
+  s.points_W = {{1.001f, 1.001f, 0.001f}, {1.02f, 1.02f, 0.02f}, {1.3f, 1.0f, 0.0f}};
+  map.insert(s, at(0, 0));
+  EXPECT_EQ(map.stored_points(), 2u);
+}
+
+TEST(TerrainMap, CellsWithoutGroundAreObstaclesOnlyWhenAsked) {
+  const Eigen::AlignedBox2d hole(Eigen::Vector2d(7.0, -0.5), Eigen::Vector2d(8.0, 0.5));
+  for (const bool asked : {false, true}) {
+    TerrainMap::Config c;
+    c.no_ground_is_obstacle = asked;
+    TerrainMap map(c);
+    map.insert(floor_scan(0, 0, 5, 0.0), at(0, 0));
+    // 5 m on (past no_decay_radius_m from the start), the hole 2.5 m ahead.
+    map.insert(floor_scan(5, 0, 5, 0.2, hole), at(5, 0));
+    size_t tall_in_hole = 0;
+    for (const auto& p : map.points())
+      if (hole.contains(p.p_W.head<2>().cast<double>()) && p.height_m >= c.vehicle_height_m) ++tall_in_hole;
+    if (asked) {
+      EXPECT_GT(tall_in_hole, 0u);
+    } else {
+      EXPECT_EQ(tall_in_hole, 0u);
+    }
+    double z = 0;
+    EXPECT_FALSE(map.ground_at({7.5, 0.0}, z));  // the hole's middle has no ground either way
+    EXPECT_TRUE(map.ground_at({6.0, 0.0}, z));
+  }
+}
+
+TEST(TerrainMap, RejectsBadConfigNamingTheKey) {
+  TerrainMap::Config c;
+  c.cells = 50;
+  try {
+    TerrainMap map(c);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cells"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace oto::nav
