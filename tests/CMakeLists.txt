@@ -133,6 +133,13 @@ add_executable(test_local_planner nav/test_local_planner.cpp)
 target_link_libraries(test_local_planner PRIVATE oto_nav GTest::gtest_main oto_warnings)
 gtest_discover_tests(test_local_planner DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# CMU's navigation in the closed loop on mini.
+add_executable(test_local_navigation_mini scenario/test_local_navigation_mini.cpp)
+target_link_libraries(test_local_navigation_mini PRIVATE oto_robot_stack oto_route GTest::gtest_main oto_warnings)
+target_include_directories(test_local_navigation_mini PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/scenario)
+target_compile_definitions(test_local_navigation_mini PRIVATE OTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_local_navigation_mini DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS scenario)
+
 # Methods through the registry (the example planner on mini).
 add_executable(test_methods_mini scenario/test_methods_mini.cpp)
 target_link_libraries(test_methods_mini PRIVATE oto_app_config GTest::gtest_main oto_warnings)

@@ -220,7 +220,7 @@ int run(const Args& args) {
                       done == 0 || done == total);
   });
   progress.finish();
-  apps::RobotStack robot(method_run.build(), config.follower);
+  apps::RobotStack robot(method_run.build(), config.follower, config.navigation);
   const double run_start_s = progress.elapsed_s();
   const sim::RunResult result = sim::run_simulation(
       scenario.sim_world(), config.vehicle, config.sim, robot, args.seed, [&](const sim::MetricsRow& row) {

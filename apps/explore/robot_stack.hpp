@@ -1,7 +1,8 @@
 #pragma once
 // Where the simulator and the robot's software meet: a sim::Robot made of a
 // planner (any registered method) and the navigation that drives its goals
-// (nav::PathFollower). Scans go to the planner; each planning period the
+// (nav::Navigator: our path follower, or CMU's local planner and follower).
+// Scans go to the planner and to navigation; each planning period the
 // planner hears what navigation did and answers with a goal; each control
 // step navigation turns the goal into a velocity command. The planner's own
 // per-cycle statistics are recorded.
@@ -11,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "oto/nav/path_follower.hpp"
+#include "oto/nav/navigator.hpp"
 #include "oto/planners/planner.hpp"
 #include "oto/sim/robot.hpp"
 
@@ -30,21 +31,25 @@ struct CycleRecord {
 
 class RobotStack : public sim::Robot {
  public:
-  RobotStack(std::unique_ptr<planners::Planner> planner, const nav::PathFollower::Config& follower)
-      : planner_(std::move(planner)), follower_(follower) {}
+  RobotStack(std::unique_ptr<planners::Planner> planner, const nav::PathFollower::Config& follower,
+             const nav::NavigationConfig& navigation = {})
+      : planner_(std::move(planner)), nav_(nav::make_navigator(navigation, follower)) {}
 
-  void on_scan(const Scan& scan, const Odometry&) override { planner_->add_scan(scan); }
+  void on_scan(const Scan& scan, const Odometry& odom) override {
+    planner_->add_scan(scan);
+    nav_->on_scan(scan, odom);
+  }
 
   sim::RobotStatus plan(double t_s, const Odometry& odom) override {
     release_due_goal(t_s, odom);
     // A method that plans once its goal is done waits while it is driven
     // (or while the goal of its last cycle is still being computed).
-    if (planner_->replanning() == planners::Replanning::kWhenGoalDone && (follower_.has_path() || waiting_))
+    if (planner_->replanning() == planners::Replanning::kWhenGoalDone && (nav_->has_goal() || waiting_))
       return sim::RobotStatus::kRunning;
     planners::NavFeedback feedback;
-    feedback.goal_active = follower_.has_path();
+    feedback.goal_active = nav_->has_goal();
     feedback.goal_reached = goal_reached_;
-    feedback.motion_refused = motion_refused_;
+    feedback.motion_refused = motion_refused_ || nav_->blocked();
     goal_reached_ = motion_refused_ = false;
     planner_->on_navigation(feedback);
     planners::PlanResult r = planner_->plan(odom.pose, t_s);
@@ -65,15 +70,15 @@ class RobotStack : public sim::Robot {
   VelocityCommand control(double t_s, const Odometry& odom, double dt_s) override {
     release_due_goal(t_s, odom);
     motion_refused_ = motion_refused_ || odom.contact;  // the last step's, seen every step
-    const VelocityCommand command = follower_.step(odom, dt_s);
-    goal_reached_ = goal_reached_ || follower_.arrived();
+    const VelocityCommand command = nav_->step(odom, t_s, dt_s);
+    goal_reached_ = goal_reached_ || nav_->arrived();
     return command;
   }
 
   // A goal whose charged planning time is still running, sim time t_s.
   void release_due_goal(double t_s, const Odometry& odom) {
     if (!waiting_ || t_s < due_s_) return;
-    follower_.set_path(*waiting_, odom);
+    nav_->set_goal(*waiting_, odom);
     waiting_.reset();
   }
 
@@ -82,7 +87,7 @@ class RobotStack : public sim::Robot {
 
  private:
   std::unique_ptr<planners::Planner> planner_;
-  nav::PathFollower follower_;
+  std::unique_ptr<nav::Navigator> nav_;
   bool goal_reached_ = false, motion_refused_ = false;
   std::optional<Path> waiting_;  // the last cycle's goal, until its charged time is over
   double due_s_ = 0.0;

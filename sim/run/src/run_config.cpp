@@ -47,9 +47,10 @@ RunConfig load_run_config(const std::vector<std::filesystem::path>& files) {
   RunConfig c;
   for (const auto& file : files) {
     const yaml::Section root(yaml::load_file(file), file.string(), "");
-    root.allow_only({"lidar", "vehicle", "sim", "ground_truth", "planner"});  // planner: read by the apps
+    root.allow_only({"lidar", "vehicle", "navigation", "sim", "ground_truth", "planner"});  // planner: read by the apps
     if (root.has("lidar")) read_lidar(root.section("lidar"), c.lidar);
     if (root.has("vehicle")) read_vehicle(root.section("vehicle"), c.vehicle, c.follower);
+    if (root.has("navigation")) yaml::read_fields(root.section("navigation"), c.navigation);
     if (root.has("sim")) yaml::read_fields(root.section("sim"), c.sim);
     if (root.has("ground_truth")) yaml::read_fields(root.section("ground_truth"), c.ground_truth);
     // Validate after each file so an out-of-range value is blamed on its file.
@@ -59,6 +60,7 @@ RunConfig load_run_config(const std::vector<std::filesystem::path>& files) {
     c.follower.max_accel_mps2 = c.vehicle.max_accel_mps2;
     c.follower.max_yaw_rate_dps = c.vehicle.max_yaw_rate_dps;
     validate_section(root, "vehicle", c.follower);
+    validate_section(root, "navigation", c.navigation);
     validate_section(root, "sim", c.sim);
     validate_section(root, "ground_truth", c.ground_truth);
   }
@@ -74,6 +76,8 @@ void write_run_config(YAML::Emitter& out, const RunConfig& c) {
   out << YAML::EndMap;
   section("vehicle", c.vehicle);
   yaml::write_fields(out, c.follower);
+  out << YAML::EndMap;
+  section("navigation", c.navigation);
   out << YAML::EndMap;
   section("sim", c.sim);
   out << YAML::EndMap;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "oto/nav/navigator.hpp"
 #include "oto/nav/path_follower.hpp"
 #include "oto/sim/ground_truth.hpp"
 #include "oto/sim/lidar.hpp"
@@ -21,6 +22,8 @@ struct RunConfig {
   // The robot's path follower: its keys sit in the vehicle section, and it
   // plans within the vehicle's limits (copied from there).
   nav::PathFollower::Config follower;
+  // The robot's navigation: the mode and CMU's stack (section navigation).
+  nav::NavigationConfig navigation;
   SimConfig sim;
   GroundTruthConfig ground_truth;
 };
@@ -30,7 +33,7 @@ struct RunConfig {
 RunConfig load_run_config(const std::vector<std::filesystem::path>& files);
 
 // Writes the effective values of every declared key as the top-level
-// sections lidar, vehicle, sim and ground_truth of the map being emitted
+// sections lidar, vehicle, navigation, sim and ground_truth of the map being emitted
 // (what config.yaml in a run folder holds).
 void write_run_config(YAML::Emitter& out, const RunConfig& config);
 

@@ -1,0 +1,174 @@
+#include "oto/nav/navigator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+#include <string>
+
+namespace oto::nav {
+
+void NavigationConfig::validate() const {
+  if (mode != "follower" && mode != "local_planner")
+    throw std::invalid_argument("mode: must be follower or local_planner, got '" + mode + "'");
+  if (!(waypoint_ahead_m > 0)) throw std::invalid_argument("waypoint_ahead_m: must be > 0");
+  if (!(goal_tolerance_m > 0)) throw std::invalid_argument("goal_tolerance_m: must be > 0");
+  auto nested = [](const char* section, const auto& c) {
+    try {
+      c.validate();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string(section) + "." + e.what());
+    }
+  };
+  nested("terrain", terrain);
+  nested("local_planner", local_planner);
+  nested("path_follower", path_follower);
+}
+
+namespace {
+
+// Today's navigation: our path follower drives the planner's path.
+class FollowerNavigator : public Navigator {
+ public:
+  explicit FollowerNavigator(const PathFollower::Config& c) : follower_(c) {}
+  void on_scan(const Scan&, const Odometry&) override {}
+  void set_goal(const Path& path_W, const Odometry& odom) override { follower_.set_path(path_W, odom); }
+  bool has_goal() const override { return follower_.has_path(); }
+  VelocityCommand step(const Odometry& odom, double, double dt_s) override { return follower_.step(odom, dt_s); }
+  bool arrived() const override { return follower_.arrived(); }
+
+ private:
+  PathFollower follower_;
+};
+
+// CMU's navigation: terrain map, local planner towards a waypoint on the
+// planner's path, CMU's path follower.
+class LocalNavigator : public Navigator {
+ public:
+  explicit LocalNavigator(const NavigationConfig& c) : config_(c), terrain_(c.terrain), planner_(c.local_planner),
+                                                       follower_(c.path_follower) {}
+
+  void on_scan(const Scan& scan, const Odometry& odom) override {
+    terrain_.insert(scan, odom.pose);
+    replan(odom);
+  }
+
+  void set_goal(const Path& path_W, const Odometry& odom) override {
+    goal_ = path_W;
+    along_ = 0;
+    if (goal_.empty()) follower_.set_path({});
+    else replan(odom);
+  }
+
+  bool has_goal() const override { return !goal_.empty(); }
+
+  VelocityCommand step(const Odometry& odom, double t_s, double dt_s) override {
+    arrived_ = false;
+    // Reached: every vertex before the last passed, within the tolerance of
+    // the end (a route may pass its end point earlier).
+    if (!goal_.empty() && along_ + 1 >= goal_.waypoints_W.size() &&
+        (odom.pose.position_W.head<2>() - goal_.waypoints_W.back().head<2>()).norm() < config_.goal_tolerance_m) {
+      arrived_ = true;
+      goal_ = Path{};
+      follower_.set_path({});
+    }
+    return follower_.step(odom, t_s, dt_s);
+  }
+
+  bool arrived() const override { return arrived_; }
+  bool blocked() const override { return blocked_; }
+
+ private:
+  // The waypoint on the goal path: the path's vertices are passed one by one
+  // (the next one counts as passed within kVertexReached_m, or once the robot
+  // is past it along the next segment; the last one stays), and the waypoint is the first point from the next vertex on
+  // that lies waypoint_ahead_m or more from the robot (else the path's end).
+  Eigen::Vector3d waypoint(const Eigen::Vector3d& here) {
+    const auto& w = goal_.waypoints_W;
+    auto dist = [&](const Eigen::Vector3d& p) { return (p - here).head<2>().norm(); };
+    while (along_ + 1 < w.size() && (dist(w[along_]) < kVertexReached_m || beyond(w[along_], w[along_ + 1], here)))
+      ++along_;
+    if (dist(w[along_]) >= config_.waypoint_ahead_m) return w[along_];
+    for (size_t i = along_; i + 1 < w.size(); ++i) {
+      if (dist(w[i + 1]) < config_.waypoint_ahead_m) {
+        if (i + 2 < w.size() && sharp_turn(w[i], w[i + 1], w[i + 2])) return w[i + 1];  // go there first
+        continue;
+      }
+      // The segment leaves the circle of waypoint_ahead_m round the robot: where it crosses it.
+      const Eigen::Vector2d a = w[i].head<2>() - here.head<2>(), d = (w[i + 1] - w[i]).head<2>();
+      const double qa = d.squaredNorm(), qb = 2 * a.dot(d), qc = a.squaredNorm() - std::pow(config_.waypoint_ahead_m, 2);
+      const double t = qa > 0 ? std::clamp((-qb + std::sqrt(std::max(0.0, qb * qb - 4 * qa * qc))) / (2 * qa), 0.0, 1.0) : 1.0;
+      return w[i] + t * (w[i + 1] - w[i]);
+    }
+    return w.back();
+  }
+  static constexpr double kVertexReached_m = 1.0;
+
+  // The path turns by more than 60 degrees at b: the waypoint does not look past it.
+  static bool sharp_turn(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    const Eigen::Vector2d u = (b - a).head<2>(), v = (c - b).head<2>();
+    const double n = u.norm() * v.norm();
+    return n > 0 && u.dot(v) < 0.5 * n;
+  }
+
+  // A vertex a is passed, cutting its corner, once the robot is on the next
+  // segment a-b's side of a and close to that segment.
+  static bool beyond(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& here) {
+    const Eigen::Vector2d d = (b - a).head<2>(), r = (here - a).head<2>();
+    const double len_sq = d.squaredNorm();
+    if (len_sq <= 0) return true;
+    const double t = r.dot(d) / len_sq;
+    return t > 0 && (r - std::min(t, 1.0) * d).norm() < 1.5 * kVertexReached_m;
+  }
+
+  // The terrain's obstacle points near the robot, one per 0.2 m voxel (CMU's
+  // local planner thins the terrain cloud at terrainVoxelSize 0.2 m).
+  void gather_obstacles(const Pose2_5& base_W) {
+    const auto& lp = config_.local_planner;
+    keyed_.clear();
+    for (const auto& p : terrain_.points()) {
+      if (p.height_m <= lp.obstacle_height_m) continue;
+      if ((p.p_W.head<2>().cast<double>() - base_W.position_W.head<2>()).norm() >= lp.adjacent_range_m) continue;
+      const auto q = [](float v) { return static_cast<int64_t>(std::floor(v / 0.2f)) & 0x1FFFFF; };
+      keyed_.push_back({(q(p.p_W.x()) << 42) | (q(p.p_W.y()) << 21) | q(p.p_W.z()), p});
+    }
+    std::stable_sort(keyed_.begin(), keyed_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    obstacles_.clear();
+    for (size_t i = 0; i < keyed_.size(); ++i)
+      if (i == 0 || keyed_[i].first != keyed_[i - 1].first) obstacles_.push_back(keyed_[i].second);
+  }
+
+  void replan(const Odometry& odom) {
+    if (goal_.empty()) return;
+    gather_obstacles(odom.pose);
+    const LocalPlanner::Choice c = planner_.plan(odom.pose, waypoint(odom.pose.position_W), obstacles_);
+    blocked_ = !c.found;
+    follower_.set_path(c.found ? c.path_W : Path{});
+  }
+
+  NavigationConfig config_;
+  TerrainMap terrain_;
+  LocalPlanner planner_;
+  CmuFollower follower_;
+  Path goal_;
+  std::vector<std::pair<int64_t, TerrainMap::Point>> keyed_;  // scratch of gather_obstacles
+  std::vector<TerrainMap::Point> obstacles_;
+  size_t along_ = 0;
+  bool arrived_ = false, blocked_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Navigator> make_navigator(const NavigationConfig& config, const PathFollower::Config& follower) {
+  config.validate();
+  if (config.mode == "follower") return std::make_unique<FollowerNavigator>(follower);
+  NavigationConfig c = config;
+  c.path_follower.max_speed_mps = follower.max_speed_mps;
+  c.path_follower.max_accel_mps2 = follower.max_accel_mps2;
+  c.path_follower.max_yaw_rate_dps = follower.max_yaw_rate_dps;
+  return std::make_unique<LocalNavigator>(c);
+}
+
+}  // namespace oto::nav
