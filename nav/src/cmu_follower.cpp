@@ -7,19 +7,17 @@
 #include <string>
 
 #include "oto/core/angles.hpp"
+#include "oto/core/config_check.hpp"
 
 namespace oto::nav {
 
 void CmuFollower::Config::validate() const {
-  auto require = [](bool ok, const char* key, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string(key) + ": " + what);
-  };
-  require(lookahead_m > 0, "lookahead_m", "must be > 0");
-  require(yaw_rate_gain > 0, "yaw_rate_gain", "must be > 0");
-  require(switch_time_s >= 0, "switch_time_s", "must be >= 0");
-  require(dir_error_rad > 0, "dir_error_rad", "must be > 0");
-  require(stop_m >= 0, "stop_m", "must be >= 0");
-  require(slow_down_m > 0, "slow_down_m", "must be > 0");
+  require_config(lookahead_m > 0, "lookahead_m", "must be > 0");
+  require_config(yaw_rate_gain > 0, "yaw_rate_gain", "must be > 0");
+  require_config(switch_time_s >= 0, "switch_time_s", "must be >= 0");
+  require_config(dir_error_rad > 0, "dir_error_rad", "must be > 0");
+  require_config(stop_m >= 0, "stop_m", "must be >= 0");
+  require_config(slow_down_m > 0, "slow_down_m", "must be > 0");
 }
 
 CmuFollower::CmuFollower(const Config& config) : config_(config) { config_.validate(); }

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "oto/core/config_check.hpp"
+
 namespace oto::nav {
 
 namespace {
@@ -21,19 +23,16 @@ double angle_between_deg(double a, double b) {
 }  // namespace
 
 void LocalPlanner::Config::validate() const {
-  auto require = [](bool ok, const char* key, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string(key) + ": " + what);
-  };
-  require(adjacent_range_m > 0 && adjacent_range_m <= 20, "adjacent_range_m", "must be in (0, 20]");
-  require(obstacle_height_m >= 0, "obstacle_height_m", "must be >= 0");
-  require(points_per_path >= 1, "points_per_path", "must be >= 1");
-  require(dir_weight > 0, "dir_weight", "must be > 0");
-  require(dir_threshold_deg > 0 && dir_threshold_deg <= 180, "dir_threshold_deg", "must be in (0, 180]");
-  require(min_path_scale > 0 && path_scale >= min_path_scale, "path_scale", "must be >= min_path_scale > 0");
-  require(path_scale_step > 0, "path_scale_step", "must be > 0");
-  require(min_path_range_m > 0 && path_range_step_m > 0, "min_path_range_m", "and path_range_step_m must be > 0");
-  require(goal_clear_range_m >= 0, "goal_clear_range_m", "must be >= 0");
-  require(library.clearance_m > 0 && library.clearance_m < 2, "clearance_m", "must be in (0, 2)");
+  require_config(adjacent_range_m > 0 && adjacent_range_m <= 20, "adjacent_range_m", "must be in (0, 20]");
+  require_config(obstacle_height_m >= 0, "obstacle_height_m", "must be >= 0");
+  require_config(points_per_path >= 1, "points_per_path", "must be >= 1");
+  require_config(dir_weight > 0, "dir_weight", "must be > 0");
+  require_config(dir_threshold_deg > 0 && dir_threshold_deg <= 180, "dir_threshold_deg", "must be in (0, 180]");
+  require_config(min_path_scale > 0 && path_scale >= min_path_scale, "path_scale", "must be >= min_path_scale > 0");
+  require_config(path_scale_step > 0, "path_scale_step", "must be > 0");
+  require_config(min_path_range_m > 0 && path_range_step_m > 0, "min_path_range_m", "and path_range_step_m must be > 0");
+  require_config(goal_clear_range_m >= 0, "goal_clear_range_m", "must be >= 0");
+  require_config(library.clearance_m > 0 && library.clearance_m < 2, "clearance_m", "must be in (0, 2)");
 }
 
 LocalPlanner::LocalPlanner(const Config& config) : config_(config), library_((config.validate(), config.library)) {

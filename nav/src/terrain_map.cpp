@@ -5,23 +5,22 @@
 #include <stdexcept>
 #include <string>
 
+#include "oto/core/config_check.hpp"
+
 namespace oto::nav {
 
 void TerrainMap::Config::validate() const {
-  auto require = [](bool ok, const char* key, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string(key) + ": " + what);
-  };
-  require(point_voxel_m > 0 && point_voxel_m <= 1, "point_voxel_m", "must be in (0, 1]");
-  require(decay_time_s >= 0, "decay_time_s", "must be >= 0");
-  require(no_decay_radius_m >= 0, "no_decay_radius_m", "must be >= 0");
-  require(keep_radius_m > 0 && keep_radius_m <= 50, "keep_radius_m", "must be in (0, 50]");
-  require(min_rel_z_m < max_rel_z_m, "min_rel_z_m", "must be below max_rel_z_m");
-  require(rel_z_per_m >= 0, "rel_z_per_m", "must be >= 0");
-  require(cell_m > 0 && cell_m <= 2, "cell_m", "must be in (0, 2]");
-  require(cells >= 3 && cells <= 501 && cells % 2 == 1, "cells", "must be odd, in [3, 501]");
-  require(ground_quantile >= 0 && ground_quantile <= 1, "ground_quantile", "must be in [0, 1]");
-  require(vehicle_height_m > 0, "vehicle_height_m", "must be > 0");
-  require(min_cell_points >= 1, "min_cell_points", "must be >= 1");
+  require_config(point_voxel_m > 0 && point_voxel_m <= 1, "point_voxel_m", "must be in (0, 1]");
+  require_config(decay_time_s >= 0, "decay_time_s", "must be >= 0");
+  require_config(no_decay_radius_m >= 0, "no_decay_radius_m", "must be >= 0");
+  require_config(keep_radius_m > 0 && keep_radius_m <= 50, "keep_radius_m", "must be in (0, 50]");
+  require_config(min_rel_z_m < max_rel_z_m, "min_rel_z_m", "must be below max_rel_z_m");
+  require_config(rel_z_per_m >= 0, "rel_z_per_m", "must be >= 0");
+  require_config(cell_m > 0 && cell_m <= 2, "cell_m", "must be in (0, 2]");
+  require_config(cells >= 3 && cells <= 501 && cells % 2 == 1, "cells", "must be odd, in [3, 501]");
+  require_config(ground_quantile >= 0 && ground_quantile <= 1, "ground_quantile", "must be in [0, 1]");
+  require_config(vehicle_height_m > 0, "vehicle_height_m", "must be > 0");
+  require_config(min_cell_points >= 1, "min_cell_points", "must be >= 1");
 }
 
 TerrainMap::TerrainMap(const Config& config) : config_(config) {
