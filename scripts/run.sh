@@ -10,4 +10,4 @@ WORLD="${1:-maze}"
 shift || true
 scripts/setup.sh
 build/bin/oto_explore --world "worlds/$WORLD.yaml" --method tare --seed 1 --out "results/run-$WORLD" --replace "$@"
-echo "results in results/run-$WORLD/ (summary.json, metrics.csv, trajectory.csv, planner_cycles.csv, config.yaml, trajectory.png)"
+echo "results in results/run-$WORLD/ (summary.json, metrics.csv, trajectory.csv, planner_cycles.csv, config.yaml, run.json, trajectory.png)"
