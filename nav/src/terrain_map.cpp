@@ -106,7 +106,10 @@ void TerrainMap::thin_and_decay(const Pose2_5& base_W, double now_s) {
 
 void TerrainMap::compute_ground(double sensor_z) {
   const int n = config_.cells;
-  std::vector<std::vector<float>> heights(static_cast<size_t>(n) * n);
+  // Each point counts for its cell's 3 x 3 neighbourhood: heights gathered
+  // per cell in one flat array (counted, then filled), then the quantile.
+  std::fill(counts_.begin(), counts_.end(), 0);
+  cells_of_.clear();
   for (const Stored& s : stored_) {
     // As CMU: the points between minRelZ and maxRelZ of the sensor make the ground.
     const double rel_z = s.p_W.z() - sensor_z;
@@ -116,16 +119,23 @@ void TerrainMap::compute_ground(double sensor_z) {
     const int ix = c % n, iy = c / n;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
-        if (ix + dx >= 0 && iy + dy >= 0 && ix + dx < n && iy + dy < n)
-          heights[(iy + dy) * n + ix + dx].push_back(s.p_W.z());
+        if (ix + dx >= 0 && iy + dy >= 0 && ix + dx < n && iy + dy < n) {
+          const int cell = (iy + dy) * n + ix + dx;
+          ++counts_[cell];
+          cells_of_.push_back({cell, s.p_W.z()});
+        }
   }
-  for (size_t c = 0; c < heights.size(); ++c) {
-    auto& h = heights[c];
-    counts_[c] = static_cast<int>(h.size());
-    if (h.empty()) continue;
-    const size_t q = std::min(h.size() - 1, static_cast<size_t>(config_.ground_quantile * h.size()));
-    std::nth_element(h.begin(), h.begin() + static_cast<std::ptrdiff_t>(q), h.end());
-    ground_z_[c] = h[q];
+  begin_.assign(counts_.size() + 1, 0);
+  for (size_t c = 0; c < counts_.size(); ++c) begin_[c + 1] = begin_[c] + counts_[c];
+  heights_.resize(cells_of_.size());
+  fill_ = std::vector<int>(begin_.begin(), begin_.end() - 1);
+  for (const auto& [cell, z] : cells_of_) heights_[fill_[cell]++] = z;
+  for (size_t c = 0; c < counts_.size(); ++c) {
+    if (counts_[c] == 0) continue;
+    const auto first = heights_.begin() + begin_[c], last = heights_.begin() + begin_[c + 1];
+    const auto q = std::min<std::ptrdiff_t>(counts_[c] - 1, static_cast<std::ptrdiff_t>(config_.ground_quantile * counts_[c]));
+    std::nth_element(first, first + q, last);
+    ground_z_[c] = *(first + q);
   }
 }
 

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "oto/core/pose.hpp"
@@ -92,6 +93,10 @@ class TerrainMap {
   std::vector<Stored> stored_;
   std::vector<float> ground_z_;     // per planar cell (valid where counts_ >= min_cell_points)
   std::vector<int> counts_;         // points in each cell's 3 x 3 neighbourhood
+  // Scratch of compute_ground: (cell, height) pairs, then heights by cell.
+  std::vector<std::pair<int, float>> cells_of_;
+  std::vector<float> heights_;
+  std::vector<int> begin_, fill_;
   Eigen::Vector2d grid_centre_W_{0, 0};
   std::vector<Point> points_;
   bool started_ = false, moved_away_ = false;
