@@ -26,7 +26,6 @@ void add_arc(std::vector<Eigen::Vector2f>& out, Eigen::Vector2d& p, double& head
 PathLibrary::PathLibrary(const Config& config) : config_(config) {
   const double step = config.turn_step_deg * std::numbers::pi / 180.0;
   paths_.resize(kPaths);
-  end_heading_.resize(kPaths);
   for (int i = 0; i < kPaths; ++i) {
     const int t[3] = {i / (kTurns * kTurns), (i / kTurns) % kTurns, i % kTurns};
     Eigen::Vector2d p(0, 0);
@@ -37,7 +36,6 @@ PathLibrary::PathLibrary(const Config& config) : config_(config) {
       add_arc(pts, p, heading, config.segment_m, (t[s] - kTurns / 2) * step, config.sample_m);
       if (s == 0 && t[1] == 0 && t[2] == 0) starts_[t[0]] = pts;
     }
-    end_heading_[i] = static_cast<float>(heading);
   }
   // The grid covers every path with the clearance round it.
   Eigen::Vector2f lo(0, 0), hi(0, 0);

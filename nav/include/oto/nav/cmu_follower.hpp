@@ -46,7 +46,6 @@ class CmuFollower {
   void set_path(const Path& path_W);
   // The command for the next control step at sim time t_s.
   VelocityCommand step(const Odometry& odom, double t_s, double dt_s);
-  bool forward() const { return forward_; }
 
  private:
   Config config_;

@@ -36,8 +36,6 @@ class PathLibrary {
   // Points of path i in its own frame (start at the origin, heading +x).
   const std::vector<Eigen::Vector2f>& path(int i) const { return paths_[i]; }
   int group_of(int path) const { return path / (kTurns * kTurns); }
-  // The heading at the path's end, radians.
-  float end_heading_rad(int path) const { return end_heading_[path]; }
   // The first arc of a group: what the robot drives.
   const std::vector<Eigen::Vector2f>& group_start(int group) const { return starts_[group]; }
 
@@ -48,7 +46,6 @@ class PathLibrary {
  private:
   Config config_;
   std::vector<std::vector<Eigen::Vector2f>> paths_;
-  std::vector<float> end_heading_;
   std::array<std::vector<Eigen::Vector2f>, kGroups> starts_;
   Eigen::Vector2f grid_min_;
   int nx_ = 0, ny_ = 0;
