@@ -13,6 +13,7 @@ add_library(oto_tare
   tare/src/exploration_planner.cpp
   tare/src/strategies.cpp
   tare/src/frontier_inspection.cpp
+  tare/src/lookahead.cpp
   tare/src/subspaces.cpp
   tare/src/surface_coverage.cpp
   tare/src/viewpoint_commitment.cpp

@@ -39,6 +39,7 @@ oto_planner_test(test_gbp planner/test_gbp.cpp)
 oto_planner_test(test_ground_path planner/test_ground_path.cpp)
 oto_planner_test(test_cell_map planner/test_cell_map.cpp)
 oto_planner_test(test_viewpoint_commitment planner/test_viewpoint_commitment.cpp)
+oto_planner_test(test_lookahead planner/test_lookahead.cpp)
 
 oto_test(test_raycaster sim/test_raycaster.cpp)
 oto_test(test_lidar sim/test_lidar.cpp)
@@ -132,6 +133,9 @@ gtest_discover_tests(test_terrain_map DISCOVERY_TIMEOUT 60 PROPERTIES LABELS uni
 add_executable(test_local_planner nav/test_local_planner.cpp)
 target_link_libraries(test_local_planner PRIVATE oto_nav GTest::gtest_main oto_warnings)
 gtest_discover_tests(test_local_planner DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+add_executable(test_motion_watch nav/test_motion_watch.cpp)
+target_link_libraries(test_motion_watch PRIVATE oto_nav GTest::gtest_main oto_warnings)
+gtest_discover_tests(test_motion_watch DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # CMU's navigation in the closed loop on mini.
 add_executable(test_local_navigation_mini scenario/test_local_navigation_mini.cpp)

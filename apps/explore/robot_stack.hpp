@@ -50,7 +50,11 @@ class RobotStack : public sim::Robot {
     feedback.goal_active = nav_->has_goal();
     feedback.goal_reached = goal_reached_;
     feedback.motion_refused = motion_refused_ || nav_->blocked();
-    goal_reached_ = motion_refused_ = false;
+    feedback.speed_mps = odom.speed_mps;
+    feedback.goal_unreachable = gave_up_;
+    feedback.refusals_W.swap(refusals_W_);
+    goal_reached_ = motion_refused_ = gave_up_ = false;
+    refusals_W_.clear();
     planner_->on_navigation(feedback);
     planners::PlanResult r = planner_->plan(odom.pose, t_s);
     cycles_.push_back({t_s, r.mode, std::move(r.stats)});
@@ -72,6 +76,8 @@ class RobotStack : public sim::Robot {
     motion_refused_ = motion_refused_ || odom.contact;  // the last step's, seen every step
     const VelocityCommand command = nav_->step(odom, t_s, dt_s);
     goal_reached_ = goal_reached_ || nav_->arrived();
+    gave_up_ = nav_->take_gave_up() || gave_up_;
+    for (const Eigen::Vector3d& p : nav_->take_refusals()) refusals_W_.push_back(p);
     return command;
   }
 
@@ -88,7 +94,8 @@ class RobotStack : public sim::Robot {
  private:
   std::unique_ptr<planners::Planner> planner_;
   std::unique_ptr<nav::Navigator> nav_;
-  bool goal_reached_ = false, motion_refused_ = false;
+  bool goal_reached_ = false, motion_refused_ = false, gave_up_ = false;
+  std::vector<Eigen::Vector3d> refusals_W_;  // since the last cycle
   std::optional<Path> waiting_;  // the last cycle's goal, until its charged time is over
   double due_s_ = 0.0;
   std::vector<CycleRecord> cycles_;

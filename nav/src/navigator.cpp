@@ -25,6 +25,7 @@ void NavigationConfig::validate() const {
   nested("terrain", terrain);
   nested("local_planner", local_planner);
   nested("path_follower", path_follower);
+  nested("motion_watch", motion_watch);
 }
 
 namespace {
@@ -32,23 +33,37 @@ namespace {
 // Today's navigation: our path follower drives the planner's path.
 class FollowerNavigator : public Navigator {
  public:
-  explicit FollowerNavigator(const PathFollower::Config& c) : follower_(c) {}
+  FollowerNavigator(const PathFollower::Config& c, const MotionWatch::Config& w) : follower_(c), watch_(w) {}
   void on_scan(const Scan&, const Odometry&) override {}
-  void set_goal(const Path& path_W, const Odometry& odom) override { follower_.set_path(path_W, odom); }
+  void set_goal(const Path& path_W, const Odometry& odom) override {
+    follower_.set_path(path_W, odom);
+  }
   bool has_goal() const override { return follower_.has_path(); }
-  VelocityCommand step(const Odometry& odom, double, double dt_s) override { return follower_.step(odom, dt_s); }
+  VelocityCommand step(const Odometry& odom, double t_s, double dt_s) override {
+    watch_.observe(odom, t_s, has_goal());
+    if (watch_.take_no_progress()) {
+      follower_.set_path({}, odom);
+      gave_up_ = true;
+    }
+    return follower_.step(odom, dt_s);
+  }
   bool arrived() const override { return follower_.arrived(); }
+  std::vector<Eigen::Vector3d> take_refusals() override { return watch_.take_refusals(); }
+  bool take_gave_up() override { return std::exchange(gave_up_, false); }
 
  private:
   PathFollower follower_;
+  MotionWatch watch_;
+  bool gave_up_ = false;
 };
 
 // CMU's navigation: terrain map, local planner towards a waypoint on the
 // planner's path, CMU's path follower.
 class LocalNavigator : public Navigator {
  public:
-  explicit LocalNavigator(const NavigationConfig& c) : config_(c), terrain_(c.terrain), planner_(c.local_planner),
-                                                       follower_(c.path_follower) {}
+  explicit LocalNavigator(const NavigationConfig& c)
+      : config_(c), terrain_(c.terrain), planner_(c.local_planner), follower_(c.path_follower),
+        watch_(c.motion_watch) {}
 
   void on_scan(const Scan& scan, const Odometry& odom) override {
     terrain_.insert(scan, odom.pose);
@@ -66,6 +81,13 @@ class LocalNavigator : public Navigator {
 
   VelocityCommand step(const Odometry& odom, double t_s, double dt_s) override {
     arrived_ = false;
+    // A refused step: the place ahead is remembered and a motion re-chosen now.
+    if (watch_.observe(odom, t_s, has_goal())) replan(odom);
+    if (watch_.take_no_progress()) {
+      goal_ = Path{};
+      follower_.set_path({});
+      gave_up_ = true;
+    }
     // Reached: every vertex before the last passed, within the tolerance of
     // the end (a route may pass its end point earlier).
     if (!goal_.empty() && along_ + 1 >= goal_.waypoints_W.size() &&
@@ -79,6 +101,8 @@ class LocalNavigator : public Navigator {
 
   bool arrived() const override { return arrived_; }
   bool blocked() const override { return blocked_; }
+  std::vector<Eigen::Vector3d> take_refusals() override { return watch_.take_refusals(); }
+  bool take_gave_up() override { return std::exchange(gave_up_, false); }
 
  private:
   // The waypoint on the goal path: the path's vertices are passed one by one
@@ -138,6 +162,10 @@ class LocalNavigator : public Navigator {
     obstacles_.clear();
     for (size_t i = 0; i < keyed_.size(); ++i)
       if (i == 0 || keyed_[i].first != keyed_[i - 1].first) obstacles_.push_back(keyed_[i].second);
+    // Where motion was refused, whatever the scans say.
+    for (const TerrainMap::Point& p : watch_.points())
+      if ((p.p_W.head<2>().cast<double>() - base_W.position_W.head<2>()).norm() < lp.adjacent_range_m)
+        obstacles_.push_back(p);
   }
 
   void replan(const Odometry& odom) {
@@ -152,18 +180,19 @@ class LocalNavigator : public Navigator {
   TerrainMap terrain_;
   LocalPlanner planner_;
   CmuFollower follower_;
+  MotionWatch watch_;
   Path goal_;
   std::vector<std::pair<int64_t, TerrainMap::Point>> keyed_;  // scratch of gather_obstacles
   std::vector<TerrainMap::Point> obstacles_;
   size_t along_ = 0;
-  bool arrived_ = false, blocked_ = false;
+  bool arrived_ = false, blocked_ = false, gave_up_ = false;
 };
 
 }  // namespace
 
 std::unique_ptr<Navigator> make_navigator(const NavigationConfig& config, const PathFollower::Config& follower) {
   config.validate();
-  if (config.mode == "follower") return std::make_unique<FollowerNavigator>(follower);
+  if (config.mode == "follower") return std::make_unique<FollowerNavigator>(follower, config.motion_watch);
   NavigationConfig c = config;
   c.path_follower.max_speed_mps = follower.max_speed_mps;
   c.path_follower.max_accel_mps2 = follower.max_accel_mps2;

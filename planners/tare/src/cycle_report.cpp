@@ -6,6 +6,7 @@ PlanResult CycleReport::to_result() const {
   PlanResult r;
   r.status = status;
   r.path = path;
+  r.waypoint_W = waypoint_W;
   r.mode = mode;
   auto count = [&](const char* name, size_t v) { r.set(name, static_cast<double>(v)); };
   r.set("frontiers_ms", times.frontiers_ms, 3);
@@ -32,6 +33,13 @@ PlanResult CycleReport::to_result() const {
   count("refined_clusters", refined_clusters);
   count("unreachable_subspaces", unreachable_subspaces);
   count("frontier_mismatches", frontier_mismatches);
+  if (lookahead_W) {  // cycles that chose a waypoint (TARE's mode)
+    r.set("lookahead_x", lookahead_W->x(), 2);
+    r.set("lookahead_y", lookahead_W->y(), 2);
+    r.set("waypoint_x", waypoint_W->x(), 2);
+    r.set("waypoint_y", waypoint_W->y(), 2);
+    r.set("lookahead_kept", lookahead_kept ? 1.0 : 0.0);
+  }
   return r;
 }
 

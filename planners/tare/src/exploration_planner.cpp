@@ -23,6 +23,7 @@ void ExplorationConfig::validate() const {
   atsp.validate();
   inspection.validate();
   commitment.validate();
+  lookahead.validate();
   if (!(frontier_window_m > 0.0)) throw std::invalid_argument("frontier_window_m: must be > 0");
   if (frontier_cluster_min_cells < 1) throw std::invalid_argument("frontier_cluster_min_cells: must be >= 1");
   if (local_tour_kicks < 1) throw std::invalid_argument("local_tour_kicks: must be >= 1");
@@ -58,7 +59,14 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
       }()),
       rng_(config.seed),
       inspection_(config.inspection),
-      commitment_(config.commitment) {
+      commitment_([&] {
+        // With TARE's waypoint nothing is held: the commitment only tells
+        // when a viewpoint was passed, within TARE's visited radius.
+        ViewpointCommitment::Config k = config.commitment;
+        if (config.lookahead.waypoint_mode()) k.reached_radius_m = config.lookahead.visited_radius_m;
+        return k;
+      }()),
+      lookahead_(config.lookahead) {
   if (config_.oto.any() && !strategies_.for_oto_parts)
     throw std::invalid_argument("oto: OTO's parts are switched on: build the planner with planners::oto::make_planner");
   if (!strategies_.frontiers || !strategies_.ranking)
@@ -178,6 +186,9 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
   const size_t searches0 = search_.searches(), expansions0 = search_.expansions();
   Cycle c;
   c.t_s = t_s;
+  c.yaw_rad = robot.yaw_rad;
+  if (navigation().speed_mps > 0.1) moving_forward_ = true;
+  if (navigation().speed_mps < -0.1) moving_forward_ = false;
   const bool whole = run_cycle(robot, c, report);
   report.times.total_ms = ms_since(t_start);
   if (whole) {
@@ -347,6 +358,18 @@ void ExplorationPlanner::local_tour_stage(const Pose2_5& robot, Cycle& c, CycleR
     costs.to_exit = [&, g](int i) { return (local.viewpoints[i].base_W - g).norm(); };
   }
   if (ranking.from_robot) costs.from_robot = ranking.from_robot;
+  if (config_.lookahead.waypoint_mode()) {
+    costs.closed = true;  // TARE's loop through the robot
+    // TARE's tour passes its previous lookahead point (priced in straight lines here).
+    // Only while it would be kept: once the robot is near it, a tour still
+    // passing it turns back there.
+    const auto& prev = lookahead_.previous();
+    if (prev && lookahead_.keeps(*prev, c.base_W, heading_of_motion(c), local.horizon_W)) {
+      const Eigen::Vector3d l = *prev;
+      costs.extra_to = [&local, l](int i) { return (local.viewpoints[i].base_W - l).norm(); };
+      costs.extra_from_robot = (c.base_W - l).norm();
+    }
+  }
   c.tour = select_local_tour(local, config_.selection, ranking.utility, costs, local_solver_, rng_);
   report.times.selection_ms = ms_since(t0);
 }
@@ -374,6 +397,13 @@ void ExplorationPlanner::check_global_commitment(const Cycle& c) {
 
 void ExplorationPlanner::goal_stage(Cycle& c, CycleReport& report) {
   const auto t0 = WallClock::now();
+  if (navigation().goal_unreachable) {
+    // The robot could not get on towards the goal: what the viewpoint being
+    // driven to promised is given up, and the global goal chosen afresh.
+    for (size_t cell : commitment_.arrive(c.local)) coverage_.give_up(cell);
+    lookahead_.reset();
+    global_commit_.reset();
+  }
   check_global_commitment(c);
   // The global tour was ordered before the commitment was checked: its next
   // subspace may be the one just accepted as covered (no goal any more).
@@ -383,8 +413,9 @@ void ExplorationPlanner::goal_stage(Cycle& c, CycleReport& report) {
   // The first viewpoint committed to is kept until reached (see
   // ViewpointCommitment); on arrival what it promised is given up.
   std::optional<size_t> committed;
+  const bool waypoint_mode = config_.lookahead.waypoint_mode();
   if (const std::optional<size_t> goal = commitment_.goal();
-      goal && !commitment_.lapsed(c.t_s) && c.field->distance_m(*goal)) {
+      !waypoint_mode && goal && !commitment_.lapsed(c.t_s) && c.field->distance_m(*goal)) {
     if (commitment_.reached_along(trav_.base_W(*goal), c.track_W)) {
       for (size_t cell : commitment_.arrive(c.local)) coverage_.give_up(cell);
     } else {
@@ -394,7 +425,9 @@ void ExplorationPlanner::goal_stage(Cycle& c, CycleReport& report) {
   const bool tour_found = c.tour && !c.tour->viewpoints.empty();
   const bool local_worth =
       committed || (tour_found && (!global_commit_ || c.tour->covered_gain >= 3.0 * config_.selection.min_gain));
-  if (local_worth) {
+  if (local_worth && waypoint_mode) {
+    drive_local_lookahead(c, report);
+  } else if (local_worth) {
     drive_local(c, committed, report);
   } else {
     drive_global(c, report);
@@ -460,6 +493,11 @@ void ExplorationPlanner::drive_global(Cycle& c, CycleReport& report) {
   }
   if (routed) {
     report.mode = "global";
+    if (config_.lookahead.waypoint_mode()) {
+      const LookaheadPath along = lookahead_path(report.path.waypoints_W);
+      report.path = Path{};
+      set_lookahead(c, &along, nullptr, report);
+    }
   } else if (!subspaces_.exploring().empty()) {
     // Goals found unreachable this cycle are marked; try the rest next cycle.
     report.mode = "global_retry";
@@ -472,6 +510,96 @@ void ExplorationPlanner::drive_global(Cycle& c, CycleReport& report) {
     report.unreachable_subspaces = subspaces_.num_unreachable();
     report.status = PlanStatus::kDone;
     report.mode = "done";
+  }
+}
+
+// TARE's local tour is a loop through the robot: the waypoint may lie
+// either way round it, on the path to the first viewpoint not yet visited
+// or on the path to the last.
+void ExplorationPlanner::drive_local_lookahead(Cycle& c, CycleReport& report) {
+  global_commit_.reset();
+  report.selected_viewpoints = c.tour->viewpoints.size();
+  report.tour_gain = c.tour->covered_gain;
+  report.mode = "local";
+  std::vector<int> left;
+  for (int v : c.tour->viewpoints) {
+    const Viewpoint& vp = c.local.viewpoints[v];
+    // TARE marks every viewpoint within its neighbour range of the robot's
+    // positions visited, whatever lies between.
+    if (!commitment_.reached_along(vp.base_W, c.track_W)) {
+      left.push_back(v);
+      continue;
+    }
+    // What it promised and the scans did not deliver is given up.
+    for (int t : vp.targets)
+      for (size_t cell : c.local.targets[t].cells) coverage_.give_up(cell);
+  }
+  if (left.empty()) return;  // the next cycle's tour, without them
+  commitment_.commit(c.local, left.front(), c.t_s);  // what to give up if it proves unreachable
+  // The stops round the loop: -1 is the previous lookahead (if the tour holds it).
+  std::vector<int> stops;
+  const std::vector<int>& order = c.tour->viewpoints;
+  for (size_t k = 0; k <= order.size(); ++k) {
+    if (c.tour->extra_before == static_cast<int>(k)) stops.push_back(-1);
+    if (k < order.size() && std::find(left.begin(), left.end(), order[k]) != left.end()) stops.push_back(order[k]);
+  }
+  const bool loop = !c.global_goal;
+  const LookaheadPath forward = path_along(c, stops);
+  std::reverse(stops.begin(), stops.end());
+  const LookaheadPath backward = loop ? path_along(c, stops) : LookaheadPath{};
+  set_lookahead(c, &forward, loop ? &backward : nullptr, report);
+}
+
+// From the robot through stops up to the first viewpoint (-1: the previous lookahead).
+LookaheadPath ExplorationPlanner::path_along(const Cycle& c, const std::vector<int>& stops) {
+  LookaheadPath out;
+  std::optional<size_t> from;  // none: the robot's start cell
+  for (int s : stops) {
+    const std::optional<size_t> to = s >= 0 ? std::optional<size_t>(c.local.viewpoints[s].floor_cell)
+                                            : trav_.floor_near(*lookahead_.previous(), 1.0, 0.6);
+    if (!to) continue;
+    const auto grid = from ? search_.astar(*from, *to, 100'000) : c.field->path_to(*to);
+    if (!grid) break;
+    const Path leg = smooth(grid->cells);
+    for (size_t k = out.points_W.empty() ? 0 : 1; k < leg.waypoints_W.size(); ++k) out.append(leg.waypoints_W[k], false);
+    from = to;
+    if (s >= 0) {
+      out.viewpoint.back() = 1;
+      break;
+    }
+  }
+  return out;
+}
+
+Eigen::Vector2d ExplorationPlanner::heading_of_motion(const Cycle& c) const {
+  const Eigen::Vector2d heading(std::cos(c.yaw_rad), std::sin(c.yaw_rad));
+  return moving_forward_ ? heading : Eigen::Vector2d(-heading);
+}
+
+LookaheadPath ExplorationPlanner::lookahead_path(const std::vector<Eigen::Vector3d>& points_W) const {
+  LookaheadPath p;
+  for (const Eigen::Vector3d& q : points_W) p.append(q, false);
+  return p;
+}
+
+void ExplorationPlanner::set_lookahead(const Cycle& c, const LookaheadPath* forward, const LookaheadPath* backward,
+                                       CycleReport& report) {
+  Lookahead::Input in;
+  in.robot_W = c.base_W;
+  in.motion_dir = heading_of_motion(c);
+  in.forward = forward;
+  in.backward = backward;
+  // In sight: the body fits along the straight line (TARE asks its
+  // collision grid whether the point is in the current frame's line of sight).
+  in.in_sight = [&](const Eigen::Vector3d& p) {
+    return straight_traversable(trav_, c.base_W, p, trav_.hard_clearance_m());
+  };
+  const Eigen::AlignedBox3d& h = c.local.horizon_W;
+  in.in_horizon = [&](const Eigen::Vector3d& p) { return h.contains(p); };
+  if (const auto r = lookahead_.choose(in)) {
+    report.waypoint_W = r->waypoint_W;
+    report.lookahead_W = r->lookahead_W;
+    report.lookahead_kept = r->kept_previous;
   }
 }
 

@@ -43,12 +43,20 @@ std::vector<int> greedy_cover(const LocalViewpoints& local, const SelectionConfi
 
 LocalTour order(const std::vector<int>& chosen, const LocalViewpoints& local, const TourCosts& costs,
                 const atsp::AtspSolver& solver) {
-  // Nodes: 0 = robot, 1..k = viewpoints, k+1 = exit (if any).
+  // Nodes: 0 = robot, 1..k = viewpoints, k+1 = exit (if any), then the extra stop (if any).
   const int k = static_cast<int>(chosen.size());
   const bool has_exit = static_cast<bool>(costs.to_exit);
+  const bool has_extra = static_cast<bool>(costs.extra_to);
   atsp::AtspProblem p;
-  p.n = k + 1 + (has_exit ? 1 : 0);
+  p.n = k + 1 + (has_exit ? 1 : 0) + (has_extra ? 1 : 0);
+  const int extra = has_extra ? p.n - 1 : -1;
   p.cost.assign(static_cast<size_t>(p.n) * p.n, 0.0);
+  if (has_extra) {
+    p.at(0, extra) = costs.extra_from_robot;
+    p.at(extra, 0) = costs.extra_from_robot;
+    for (int i = 0; i < k; ++i) p.at(i + 1, extra) = p.at(extra, i + 1) = costs.extra_to(chosen[i]);
+    if (has_exit) p.at(k + 1, extra) = p.at(extra, k + 1) = 1e6;  // the exit stays the end
+  }
   for (int i = 0; i < k; ++i) {
     const double robot_leg = local.viewpoints[chosen[i]].path_distance_m;
     p.at(0, i + 1) = costs.from_robot ? costs.from_robot(chosen[i]) : robot_leg;
@@ -61,11 +69,15 @@ LocalTour order(const std::vector<int>& chosen, const LocalViewpoints& local, co
     }
   }
   if (has_exit) p.at(0, k + 1) = p.at(k + 1, 0) = 0.0;  // unused: exit is the fixed end
-  const atsp::AtspSolution s = has_exit ? solver.solve_path(p, 0, k + 1) : solver.solve_path(p, 0);
+  const atsp::AtspSolution s = has_exit       ? solver.solve_path(p, 0, k + 1)
+                               : costs.closed ? solver.solve_tour(p)
+                                              : solver.solve_path(p, 0);
   LocalTour tour;
   tour.length_m = s.cost;
-  for (int node : s.order)
+  for (int node : s.order) {
+    if (node == extra) tour.extra_before = static_cast<int>(tour.viewpoints.size());
     if (node >= 1 && node <= k) tour.viewpoints.push_back(chosen[node - 1]);
+  }
   return tour;
 }
 

@@ -9,12 +9,14 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "oto/core/motion.hpp"
 #include "oto/core/pose.hpp"
 #include "oto/core/scan.hpp"
 #include "oto/nav/cmu_follower.hpp"
 #include "oto/nav/local_planner.hpp"
+#include "oto/nav/motion_watch.hpp"
 #include "oto/nav/path_follower.hpp"
 #include "oto/nav/terrain_map.hpp"
 
@@ -30,6 +32,7 @@ struct NavigationConfig {
   TerrainMap::Config terrain;
   LocalPlanner::Config local_planner;
   CmuFollower::Config path_follower;
+  MotionWatch::Config motion_watch;  // ours, both modes: blocked places, goals given up
   static void fields(auto& v, auto& c) {
     v("mode", c.mode);
     v("waypoint_ahead_m", c.waypoint_ahead_m);
@@ -37,6 +40,7 @@ struct NavigationConfig {
     v.section("terrain", c.terrain);
     v.section("local_planner", c.local_planner);
     v.section("path_follower", c.path_follower);
+    v.section("motion_watch", c.motion_watch);
   }
   void validate() const;  // throws std::invalid_argument naming the key
 };
@@ -53,6 +57,10 @@ class Navigator {
   virtual bool arrived() const = 0;
   // The last scan found no free motion (the local planner stopped the robot).
   virtual bool blocked() const { return false; }
+  // Where commanded motion was refused since the last call (base positions).
+  virtual std::vector<Eigen::Vector3d> take_refusals() = 0;
+  // True once when the goal was dropped for lack of progress (see MotionWatch).
+  virtual bool take_gave_up() = 0;
 };
 
 // follower_config: the `follower` mode's follower (its keys sit in the

@@ -25,6 +25,11 @@ struct NavFeedback {
   bool goal_active = false;     // a goal is still being driven
   bool goal_reached = false;    // the last goal's end was reached since the last cycle
   bool motion_refused = false;  // the body refused a step since the last cycle (contact)
+  double speed_mps = 0.0;       // the robot's signed forward speed now (odometry; < 0: reversing)
+  // Navigation dropped the goal: the robot made no progress towards it (its
+  // own odometry told it so; see nav::MotionWatch).
+  bool goal_unreachable = false;
+  std::vector<Eigen::Vector3d> refusals_W;  // where commanded motion was refused since the last cycle
 };
 
 // One named statistic of a planning cycle (a column of planner_cycles.csv).

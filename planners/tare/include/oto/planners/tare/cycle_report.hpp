@@ -3,6 +3,7 @@
 // figures it reports (stage times in ms, sizes, search work), turned into the
 // API's named statistics in a fixed column order.
 
+#include <optional>
 #include <string>
 
 #include "oto/planners/planner.hpp"
@@ -19,6 +20,9 @@ struct StageTimes {
 struct CycleReport {
   PlanStatus status = PlanStatus::kExploring;
   Path path;  // empty: keep going / stop
+  std::optional<Eigen::Vector3d> waypoint_W;  // or a waypoint (TARE's lookahead)
+  std::optional<Eigen::Vector3d> lookahead_W;  // the lookahead it was pushed out from
+  bool lookahead_kept = false;                 // the previous cycle's lookahead was kept
   std::string mode;  // "local", "global", "global_retry", "escape", "no_floor", "done"
   StageTimes times;
   size_t frontier_cells = 0;

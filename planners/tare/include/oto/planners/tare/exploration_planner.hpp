@@ -24,6 +24,7 @@
 #include "oto/planners/planner.hpp"
 #include "oto/planners/tare/cycle_report.hpp"
 #include "oto/planners/tare/frontier_inspection.hpp"
+#include "oto/planners/tare/lookahead.hpp"
 #include "oto/planners/tare/strategies.hpp"
 #include "oto/planners/tare/subspaces.hpp"
 #include "oto/planners/tare/surface_coverage.hpp"
@@ -44,6 +45,7 @@ struct ExplorationConfig {
   atsp::AtspSolver::Config atsp;
   FrontierInspection::Config inspection;
   ViewpointCommitment::Config commitment;
+  LookaheadConfig lookahead;  // the motion goal: our path, or TARE's lookahead waypoint
   double frontier_window_m = 60.0;    // full-map frontier detection window (TARE: rolling grid)
   int frontier_cluster_min_cells = 8;
   int local_tour_kicks = 150;         // ATSP effort per local tour (10 tours per cycle)
@@ -69,6 +71,7 @@ struct ExplorationConfig {
     v.section("coverage", c.coverage);
     v.section("selection", c.selection);
     v.section("subspaces", c.subspaces);
+    v.section("lookahead", c.lookahead);
     v("frontier_window_m", c.frontier_window_m);
     v("frontier_cluster_min_cells", c.frontier_cluster_min_cells);
     v("local_tour_kicks", c.local_tour_kicks);
@@ -98,6 +101,7 @@ class ExplorationPlanner : public Planner {
   struct Cycle {
     Eigen::Vector3d base_W, eye_W;
     double t_s = 0.0;
+    double yaw_rad = 0.0;
     std::vector<Eigen::Vector3d> track_W;  // where the robot went since the last plan, and where it is
     std::vector<perception::FrontierCluster> open_clusters;
     size_t start_cell = 0;  // where the robot's paths start
@@ -117,6 +121,15 @@ class ExplorationPlanner : public Planner {
   void check_global_commitment(const Cycle& c);
   void drive_local(Cycle& c, std::optional<size_t> committed, CycleReport& report);
   void drive_global(Cycle& c, CycleReport& report);
+  // TARE's waypoint (lookahead mode): the tour's viewpoints the robot has
+  // come within the visited radius of are visited; the waypoint is chosen
+  // along the path to the first one left (and, round a loop, the last).
+  void drive_local_lookahead(Cycle& c, CycleReport& report);
+  void set_lookahead(const Cycle& c, const LookaheadPath* forward, const LookaheadPath* backward,
+                     CycleReport& report);
+  LookaheadPath lookahead_path(const std::vector<Eigen::Vector3d>& points_W) const;
+  LookaheadPath path_along(const Cycle& c, const std::vector<int>& stops);
+  Eigen::Vector2d heading_of_motion(const Cycle& c) const;  // the heading, reversed while backing up
 
   void update_frontiers(const Eigen::Vector3d& robot_W, CycleReport& result);
   std::optional<Path> path_through(const std::vector<size_t>& floor_cells);
@@ -148,6 +161,8 @@ class ExplorationPlanner : public Planner {
   FrontierInspection inspection_;  // frontiers looked at from close by no longer keep subspaces open
   ViewpointCommitment commitment_;  // the local tour's first viewpoint being driven to
   std::vector<Eigen::Vector3d> track_since_plan_W_;  // base positions at the scans since the last plan
+  Lookahead lookahead_;
+  bool moving_forward_ = true;  // TARE: flips when the odometry's speed passes -/+0.1 m/s
   std::optional<size_t> global_commit_;  // subspace being driven to in global mode
   double global_commit_time_s_ = 0.0;
 };

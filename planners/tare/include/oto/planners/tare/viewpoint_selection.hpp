@@ -34,8 +34,11 @@ using UtilityFn = std::function<double(int viewpoint, double marginal_gain)>;
 
 struct LocalTour {
   std::vector<int> viewpoints;  // indices into LocalViewpoints::viewpoints, in visiting order
-  double length_m = 0.0;        // robot -> ... (-> exit)
+  double length_m = 0.0;        // robot -> ... (-> exit, or -> robot when closed)
   double covered_gain = 0.0;
+  // Where the extra stop sits: before viewpoints[extra_before] (== size: after
+  // the last); -1 without one.
+  int extra_before = -1;
 };
 
 // Costs of the ATSP over the chosen viewpoints (indices into the viewpoint list).
@@ -43,6 +46,13 @@ struct TourCosts {
   std::function<double(int, int)> between;  // path distance between two viewpoints
   std::function<double(int)> to_exit;       // to the exit point; empty: open tour
   std::function<double(int)> from_robot;    // first leg; empty: Viewpoint::path_distance_m
+  // Without an exit: a loop back to the robot (TARE's local tour) instead of
+  // an open tour whose return is free.
+  bool closed = false;
+  // An extra stop every tour passes (TARE: its previous lookahead point),
+  // if extra_to is set: its cost to (and from) each viewpoint, and from the robot.
+  std::function<double(int)> extra_to;
+  double extra_from_robot = 0.0;
 };
 
 std::optional<LocalTour> select_local_tour(const LocalViewpoints& local, const SelectionConfig& config,

@@ -1,0 +1,97 @@
+#pragma once
+// TARE's motion goal as released (sensor_coverage_planner_ground.cpp,
+// GetLookAheadPoint and PublishWaypoint): instead of a path to a viewpoint,
+// a waypoint for the robot's local planner. Along the local path, in each
+// direction from the robot, the lookahead is the first node that is a
+// viewpoint or after which the path leaves the robot's line of sight, or the
+// point at the lookahead distance along the path, whichever comes first
+// (TARE's path nodes are a lattice step apart; ours are string-pulled, so
+// the point is interpolated). The direction is the one
+// the robot is moving in (heading, reversed while driving backwards); the
+// previous lookahead is kept while it is still ahead, farther than half the
+// lookahead distance and inside the local horizon. The waypoint handed over
+// is then pushed out along the same bearing to the extend distance (a
+// shorter one when the lookahead is out of sight), so the robot never slows
+// down for it.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace oto::planners::tare {
+
+struct LookaheadConfig {
+  // path: ours (a path through the tour's first viewpoints, driven to each
+  // viewpoint); lookahead: TARE's released waypoint.
+  std::string motion_goal = "path";
+  double lookahead_distance_m = 8.0;        // kLookAheadDistance (TARE config/indoor.yaml, garage.yaml)
+  double extend_distance_m = 8.0;           // kExtendWayPointDistance(Big)
+  double extend_distance_no_sight_m = 3.5;  // kExtendWayPointDistanceSmall: indoor 3.5, garage 4.5
+  // A viewpoint the robot passes this close to counts as visited (TARE's
+  // kNeighborRange; what it promised and did not deliver is given up).
+  double visited_radius_m = 3.0;
+  static void fields(auto& v, auto& c) {
+    v("motion_goal", c.motion_goal);
+    v("lookahead_distance_m", c.lookahead_distance_m);
+    v("extend_distance_m", c.extend_distance_m);
+    v("extend_distance_no_sight_m", c.extend_distance_no_sight_m);
+    v("visited_radius_m", c.visited_radius_m);
+  }
+  bool waypoint_mode() const { return motion_goal == "lookahead"; }
+  void validate() const;  // throws std::invalid_argument naming the key
+};
+
+// A path from the robot (its first point) with the nodes that are viewpoints marked.
+struct LookaheadPath {
+  std::vector<Eigen::Vector3d> points_W;
+  std::vector<char> viewpoint;  // same size as points_W
+  void append(const Eigen::Vector3d& p_W, bool is_viewpoint) {
+    points_W.push_back(p_W);
+    viewpoint.push_back(is_viewpoint ? 1 : 0);
+  }
+  bool has_viewpoint() const;
+};
+
+class Lookahead {
+ public:
+  struct Input {
+    Eigen::Vector3d robot_W;
+    Eigen::Vector2d motion_dir;              // unit: the heading, negated while reversing
+    const LookaheadPath* forward = nullptr;  // along the tour (or the global path)
+    const LookaheadPath* backward = nullptr; // the tour's other way round, if it is a loop
+    std::function<bool(const Eigen::Vector3d&)> in_sight;    // from the robot
+    std::function<bool(const Eigen::Vector3d&)> in_horizon;  // the local horizon
+  };
+  struct Result {
+    Eigen::Vector3d lookahead_W;
+    Eigen::Vector3d waypoint_W;  // the lookahead pushed out along its bearing
+    bool kept_previous = false;
+  };
+
+  explicit Lookahead(const LookaheadConfig& config);
+  // nullopt when neither path leads anywhere (no points past the robot).
+  std::optional<Result> choose(const Input& in);
+  void reset() { previous_.reset(); }
+  // The last lookahead chosen (TARE puts it into the next local tour).
+  const std::optional<Eigen::Vector3d>& previous() const { return previous_; }
+  // Whether a previous lookahead p_W is kept: ahead, farther than half the
+  // lookahead distance, inside the horizon.
+  bool keeps(const Eigen::Vector3d& p_W, const Eigen::Vector3d& robot_W, const Eigen::Vector2d& motion_dir,
+             const Eigen::AlignedBox3d& horizon_W) const;
+
+  // The node where the walk along path stops (see the header comment);
+  // nullopt when the path has no point after the robot.
+  std::optional<Eigen::Vector3d> walk(const LookaheadPath& path,
+                                      const std::function<bool(const Eigen::Vector3d&)>& in_sight) const;
+
+ private:
+  bool ahead_and_far(const Eigen::Vector3d& p_W, const Eigen::Vector3d& robot_W, const Eigen::Vector2d& motion_dir) const;
+  LookaheadConfig config_;
+  std::optional<Eigen::Vector3d> previous_;
+  bool relocating_ = false;  // TARE's relocation_: the last choice had no viewpoint on either side
+};
+
+}  // namespace oto::planners::tare
