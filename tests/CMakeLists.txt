@@ -136,6 +136,9 @@ gtest_discover_tests(test_local_planner DISCOVERY_TIMEOUT 60 PROPERTIES LABELS u
 add_executable(test_motion_watch nav/test_motion_watch.cpp)
 target_link_libraries(test_motion_watch PRIVATE oto_nav GTest::gtest_main oto_warnings)
 gtest_discover_tests(test_motion_watch DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+add_executable(test_safety_check nav/test_safety_check.cpp)
+target_link_libraries(test_safety_check PRIVATE oto_nav GTest::gtest_main oto_warnings)
+gtest_discover_tests(test_safety_check DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # CMU's navigation in the closed loop on mini.
 add_executable(test_local_navigation_mini scenario/test_local_navigation_mini.cpp)

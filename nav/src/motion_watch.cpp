@@ -24,9 +24,14 @@ bool MotionWatch::observe(const Odometry& odom, double t_s, bool has_goal) {
     track_.emplace_back(t_s, base);
     while (track_.size() > 1 && t_s - track_[1].first >= config_.no_progress_s) track_.pop_front();
     if (t_s - since_s_ >= config_.no_progress_s && t_s - track_.front().first >= config_.no_progress_s) {
-      double moved = 0.0;
-      for (const auto& [t, p] : track_) moved = std::max(moved, (p - track_.front().second).head<2>().norm());
-      if (moved < config_.progress_m) {
+      // Spread about the window's mean: a robot shuttling back and forth
+      // over a metre or two makes no progress either.
+      Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+      for (const auto& [t, p] : track_) mean += p.head<2>();
+      mean /= static_cast<double>(track_.size());
+      double spread = 0.0;
+      for (const auto& [t, p] : track_) spread = std::max(spread, (p.head<2>() - mean).norm());
+      if (spread < config_.progress_m) {
         no_progress_ = true;
         restart_progress(t_s);
       }

@@ -26,6 +26,7 @@ void NavigationConfig::validate() const {
   nested("local_planner", local_planner);
   nested("path_follower", path_follower);
   nested("motion_watch", motion_watch);
+  nested("safety", safety);
 }
 
 namespace {
@@ -40,21 +41,18 @@ class FollowerNavigator : public Navigator {
   }
   bool has_goal() const override { return follower_.has_path(); }
   VelocityCommand step(const Odometry& odom, double t_s, double dt_s) override {
+    // Refusals are reported; goals are not dropped for lack of progress:
+    // this mode stays as it was, for comparison.
     watch_.observe(odom, t_s, has_goal());
-    if (watch_.take_no_progress()) {
-      follower_.set_path({}, odom);
-      gave_up_ = true;
-    }
     return follower_.step(odom, dt_s);
   }
   bool arrived() const override { return follower_.arrived(); }
   std::vector<Eigen::Vector3d> take_refusals() override { return watch_.take_refusals(); }
-  bool take_gave_up() override { return std::exchange(gave_up_, false); }
+  bool take_gave_up() override { return false; }
 
  private:
   PathFollower follower_;
   MotionWatch watch_;
-  bool gave_up_ = false;
 };
 
 // CMU's navigation: terrain map, local planner towards a waypoint on the
@@ -63,7 +61,7 @@ class LocalNavigator : public Navigator {
  public:
   explicit LocalNavigator(const NavigationConfig& c)
       : config_(c), terrain_(c.terrain), planner_(c.local_planner), follower_(c.path_follower),
-        watch_(c.motion_watch) {}
+        watch_(c.motion_watch), safety_(c.safety) {}
 
   void on_scan(const Scan& scan, const Odometry& odom) override {
     terrain_.insert(scan, odom.pose);
@@ -96,7 +94,7 @@ class LocalNavigator : public Navigator {
       goal_ = Path{};
       follower_.set_path({});
     }
-    return follower_.step(odom, t_s, dt_s);
+    return safety_.limit(follower_.step(odom, t_s, dt_s), odom.pose, odom.speed_mps, safety_points_);
   }
 
   bool arrived() const override { return arrived_; }
@@ -107,27 +105,71 @@ class LocalNavigator : public Navigator {
  private:
   // The waypoint on the goal path: the path's vertices are passed one by one
   // (the next one counts as passed within kVertexReached_m, or once the robot
-  // is past it along the next segment; the last one stays), and the waypoint is the first point from the next vertex on
-  // that lies waypoint_ahead_m or more from the robot (else the path's end).
+  // is past it along the next segment; one where the path turns by more than
+  // 60 degrees within goal_tolerance_m; the last one stays), and the waypoint
+  // is waypoint_ahead_m along the path from the robot through the next
+  // vertex, or a vertex where the path turns by more than 60 degrees (else
+  // the path's end), pulled back along the path until the terrain's
+  // obstacles leave it in sight. Along the path, not on a circle round the
+  // robot: a path that doubles back round a wall would cross the circle
+  // beyond the wall.
   Eigen::Vector3d waypoint(const Eigen::Vector3d& here) {
     const auto& w = goal_.waypoints_W;
     auto dist = [&](const Eigen::Vector3d& p) { return (p - here).head<2>().norm(); };
-    while (along_ + 1 < w.size() && (dist(w[along_]) < kVertexReached_m || beyond(w[along_], w[along_ + 1], here)))
-      ++along_;
-    if (dist(w[along_]) >= config_.waypoint_ahead_m) return w[along_];
-    for (size_t i = along_; i + 1 < w.size(); ++i) {
-      if (dist(w[i + 1]) < config_.waypoint_ahead_m) {
-        if (i + 2 < w.size() && sharp_turn(w[i], w[i + 1], w[i + 2])) return w[i + 1];  // go there first
-        continue;
-      }
-      // The segment leaves the circle of waypoint_ahead_m round the robot: where it crosses it.
-      const Eigen::Vector2d a = w[i].head<2>() - here.head<2>(), d = (w[i + 1] - w[i]).head<2>();
-      const double qa = d.squaredNorm(), qb = 2 * a.dot(d), qc = a.squaredNorm() - std::pow(config_.waypoint_ahead_m, 2);
-      const double t = qa > 0 ? std::clamp((-qb + std::sqrt(std::max(0.0, qb * qb - 4 * qa * qc))) / (2 * qa), 0.0, 1.0) : 1.0;
-      return w[i] + t * (w[i + 1] - w[i]);
+    // A vertex where the path turns sharply is passed only within the goal
+    // tolerance or once the robot is on its next leg, within a metre of it
+    // (else a turn right behind a doorway makes the heading error exceed 90
+    // degrees while the robot is still in the door, and two-way drive backs
+    // out).
+    auto passed = [&](size_t i) {
+      const bool sharp = i > 0 && sharp_turn(w[i - 1], w[i], w[i + 1]);
+      if (sharp) return dist(w[i]) < config_.goal_tolerance_m || beyond(w[i], w[i + 1], here, kVertexReached_m);
+      return dist(w[i]) < kVertexReached_m || beyond(w[i], w[i + 1], here, 1.5 * kVertexReached_m);
+    };
+    while (along_ + 1 < w.size() && passed(along_)) ++along_;
+    // The points along the path from the next vertex on, up to the waypoint.
+    std::vector<Eigen::Vector3d> ahead{w[along_]};
+    double left = config_.waypoint_ahead_m - dist(w[along_]);
+    for (size_t i = along_; left > 0 && i + 1 < w.size(); ++i) {
+      if (i > along_ && sharp_turn(w[i - 1], w[i], w[i + 1])) break;  // go there first
+      const double seg = (w[i + 1] - w[i]).head<2>().norm();
+      ahead.push_back(seg >= left ? Eigen::Vector3d(w[i] + left / seg * (w[i + 1] - w[i])) : w[i + 1]);
+      left -= seg;
     }
-    return w.back();
+    // Ours: back along them while the terrain's obstacles hide the waypoint
+    // (the local planner steers by direction only, and a point beyond a door
+    // jamb or round a wall's end would send it the wrong way).
+    Eigen::Vector3d wp = ahead.back();
+    for (size_t k = ahead.size() - 1; k > 0 && !in_sight(here, wp); --k) {
+      const Eigen::Vector3d a = ahead[k - 1], b = ahead[k];
+      const double len = (b - a).head<2>().norm();
+      bool found = false;
+      for (double back = kSightStep_m; back < len; back += kSightStep_m) {
+        wp = b + back / len * (a - b);
+        if (in_sight(here, wp)) {
+          found = true;
+          break;
+        }
+      }
+      if (found) break;
+      wp = a;
+    }
+    return wp;
   }
+  static constexpr double kSightStep_m = 0.25;
+
+  // No obstacle point within kSightRadius_m of the segment from here to p.
+  bool in_sight(const Eigen::Vector3d& here, const Eigen::Vector3d& p) const {
+    const Eigen::Vector2d a = here.head<2>(), d = p.head<2>() - a;
+    const double len_sq = d.squaredNorm();
+    for (const TerrainMap::Point& o : obstacles_) {
+      const Eigen::Vector2d q = o.p_W.head<2>().cast<double>() - a;
+      const double t = len_sq > 0 ? std::clamp(q.dot(d) / len_sq, 0.0, 1.0) : 0.0;
+      if ((q - t * d).squaredNorm() < kSightRadius_m * kSightRadius_m) return false;
+    }
+    return true;
+  }
+  static constexpr double kSightRadius_m = 0.25;
   static constexpr double kVertexReached_m = 1.0;
 
   // The path turns by more than 60 degrees at b: the waypoint does not look past it.
@@ -138,13 +180,14 @@ class LocalNavigator : public Navigator {
   }
 
   // A vertex a is passed, cutting its corner, once the robot is on the next
-  // segment a-b's side of a and close to that segment.
-  static bool beyond(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& here) {
+  // segment a-b's side of a and within lateral_m of that segment.
+  static bool beyond(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& here,
+                     double lateral_m) {
     const Eigen::Vector2d d = (b - a).head<2>(), r = (here - a).head<2>();
     const double len_sq = d.squaredNorm();
     if (len_sq <= 0) return true;
     const double t = r.dot(d) / len_sq;
-    return t > 0 && (r - std::min(t, 1.0) * d).norm() < 1.5 * kVertexReached_m;
+    return t > 0 && (r - std::min(t, 1.0) * d).norm() < lateral_m;
   }
 
   // The terrain's obstacle points near the robot, one per 0.2 m voxel (CMU's
@@ -166,7 +209,30 @@ class LocalNavigator : public Navigator {
     for (const TerrainMap::Point& p : watch_.points())
       if ((p.p_W.head<2>().cast<double>() - base_W.position_W.head<2>()).norm() < lp.adjacent_range_m)
         obstacles_.push_back(p);
+    gather_safety_points(base_W);
   }
+
+  // The safety check's points: every obstacle point (unthinned) within
+  // kSafetyRange_m, as 2D points one per 5 cm square.
+  void gather_safety_points(const Pose2_5& base_W) {
+    const auto& lp = config_.local_planner;
+    const Eigen::Vector2d here = base_W.position_W.head<2>();
+    keys_2d_.clear();
+    auto add = [&](const TerrainMap::Point& p) {
+      const Eigen::Vector2d q = p.p_W.head<2>().cast<double>();
+      if ((q - here).norm() >= kSafetyRange_m) return;
+      const auto k = [](double v) { return static_cast<int64_t>(std::floor(v / 0.05)) & 0x7FFFFFFF; };
+      keys_2d_.push_back({(k(q.x()) << 32) | k(q.y()), q});
+    };
+    for (const auto& p : terrain_.points())
+      if (p.height_m > lp.obstacle_height_m) add(p);
+    for (const TerrainMap::Point& p : watch_.points()) add(p);
+    std::stable_sort(keys_2d_.begin(), keys_2d_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    safety_points_.clear();
+    for (size_t i = 0; i < keys_2d_.size(); ++i)
+      if (i == 0 || keys_2d_[i].first != keys_2d_[i - 1].first) safety_points_.push_back(keys_2d_[i].second);
+  }
+  static constexpr double kSafetyRange_m = 3.0;
 
   void replan(const Odometry& odom) {
     if (goal_.empty()) return;
@@ -181,7 +247,10 @@ class LocalNavigator : public Navigator {
   LocalPlanner planner_;
   CmuFollower follower_;
   MotionWatch watch_;
+  SafetyCheck safety_;
   Path goal_;
+  std::vector<std::pair<int64_t, Eigen::Vector2d>> keys_2d_;  // scratch of gather_safety_points
+  std::vector<Eigen::Vector2d> safety_points_;
   std::vector<std::pair<int64_t, TerrainMap::Point>> keyed_;  // scratch of gather_obstacles
   std::vector<TerrainMap::Point> obstacles_;
   size_t along_ = 0;
@@ -197,6 +266,7 @@ std::unique_ptr<Navigator> make_navigator(const NavigationConfig& config, const 
   c.path_follower.max_speed_mps = follower.max_speed_mps;
   c.path_follower.max_accel_mps2 = follower.max_accel_mps2;
   c.path_follower.max_yaw_rate_dps = follower.max_yaw_rate_dps;
+  c.safety.max_accel_mps2 = follower.max_accel_mps2;
   return std::make_unique<LocalNavigator>(c);
 }
 

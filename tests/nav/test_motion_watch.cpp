@@ -62,6 +62,14 @@ TEST(MotionWatch, NoProgressForTheWholeWindowIsReportedOnce) {
   MotionWatch moving(c);
   for (double s = 0; s < 20; s += 0.02) moving.observe(at(s, 0, 0, 1.0, false), s, true);
   EXPECT_FALSE(moving.take_no_progress());
+  // Shuttling 2 m to and fro at 1 m/s: no progress either.
+  MotionWatch shuttle(c);
+  bool told = false;
+  for (double s = 0; s < 20; s += 0.02) {
+    shuttle.observe(at(std::abs(std::fmod(s, 4.0) - 2.0), 0, 0, 1.0, false), s, true);
+    told = told || shuttle.take_no_progress();
+  }
+  EXPECT_TRUE(told);
   // Without a goal standing still is no stall.
   MotionWatch idle(c);
   for (double s = 0; s < 20; s += 0.02) idle.observe(at(0, 0, 0, 0.0, false), s, false);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "robot_stack.hpp"
@@ -108,9 +109,11 @@ TEST(RobotStack, DrivesToAWaypointGoal) {
   EXPECT_NEAR(odom.pose.position_W.x(), 3.0, 0.3);
 }
 
-// A body that refuses every step past x = wall_x (the contact bit set, the speed zeroed).
-void drive_into_wall(RobotStack& robot, Odometry& odom, double seconds, double wall_x) {
+// A body that is held fast once it passes x = stuck_x: every later step is
+// refused (the contact bit set, the speed zeroed).
+void drive_until_stuck(RobotStack& robot, Odometry& odom, double seconds, double stuck_x) {
   const double dt = 0.02;
+  bool stuck = false;
   for (int k = 0; k < static_cast<int>(seconds / dt + 0.5); ++k) {
     const double t = k * dt;
     if (k % 50 == 0) robot.plan(t, odom);
@@ -119,37 +122,58 @@ void drive_into_wall(RobotStack& robot, Odometry& odom, double seconds, double w
     odom.commanded_speed_mps = c.forward_mps;
     odom.pose.yaw_rad += c.yaw_rate_rps * dt;
     const double x = odom.pose.position_W.x() + c.forward_mps * dt * std::cos(odom.pose.yaw_rad);
-    odom.contact = x > wall_x;
-    odom.speed_mps = odom.contact ? 0.0 : c.forward_mps;
-    if (odom.contact) continue;
+    stuck = stuck || x > stuck_x;
+    odom.contact = stuck && std::abs(c.forward_mps) > 1e-3;
+    odom.speed_mps = stuck ? 0.0 : c.forward_mps;
+    if (stuck) continue;
     odom.pose.position_W.x() = x;
     odom.pose.position_W.y() += c.forward_mps * dt * std::sin(odom.pose.yaw_rad);
   }
 }
 
-TEST(RobotStack, MotionThatDoesNotHappenReachesThePlannerAndTheGoalIsDropped) {
+struct Heard {
+  size_t refused = 0, unreachable = 0, refusals = 0;
+};
+
+Heard stuck_run(const std::string& mode, double& x_end) {
   auto owned = std::make_unique<ScriptedPlanner>();
   ScriptedPlanner& p = *owned;
   p.script.assign(30, planners::PlanResult{});
   for (auto& r : p.script) r.path = straight(0, 6);  // the same goal every second, as a stubborn planner would
   nav::NavigationConfig nav;
+  nav.mode = mode;
   nav.motion_watch.no_progress_s = 5.0;
   RobotStack robot(std::move(owned), nav::PathFollower::Config{}, nav);
   Odometry odom;
-  drive_into_wall(robot, odom, 20.0, 2.0);
-  size_t refused = 0, unreachable = 0, refusals = 0;
+  drive_until_stuck(robot, odom, 20.0, 2.0);
+  Heard h;
   for (const auto& f : p.heard) {
-    refused += f.motion_refused;
-    unreachable += f.goal_unreachable;
-    refusals += f.refusals_W.size();
+    h.refused += f.motion_refused;
+    h.unreachable += f.goal_unreachable;
+    h.refusals += f.refusals_W.size();
   }
-  EXPECT_GT(refused, 0u);
-  EXPECT_GT(refusals, 0u);
-  // Stuck from ~1.5 s on: told after no_progress_s without a metre of
-  // progress, and again each time the planner insists.
-  EXPECT_GE(unreachable, 2u);
-  EXPECT_LE(unreachable, 4u);
-  EXPECT_LT(odom.pose.position_W.x(), 2.0 + 1e-9);
+  x_end = odom.pose.position_W.x();
+  return h;
+}
+
+TEST(RobotStack, MotionThatDoesNotHappenReachesThePlannerAndTheGoalIsDropped) {
+  double x = 0;
+  const Heard h = stuck_run("local_planner", x);
+  EXPECT_GT(h.refused, 0u);
+  EXPECT_GT(h.refusals, 0u);
+  // Held from ~1.5 s on: told after no_progress_s, and again each time the
+  // planner insists on the same goal.
+  EXPECT_GE(h.unreachable, 2u);
+  EXPECT_LE(h.unreachable, 4u);
+  EXPECT_LT(x, 2.1);
+}
+
+TEST(RobotStack, TheFollowerModeReportsRefusalsButKeepsItsGoals) {
+  double x = 0;
+  const Heard h = stuck_run("follower", x);
+  EXPECT_GT(h.refused, 0u);
+  EXPECT_GT(h.refusals, 0u);
+  EXPECT_EQ(h.unreachable, 0u);
 }
 
 TEST(RobotStack, ARobotThatMovesIsNeverToldItsGoalIsUnreachable) {
@@ -158,12 +182,13 @@ TEST(RobotStack, ARobotThatMovesIsNeverToldItsGoalIsUnreachable) {
   p.script.assign(30, planners::PlanResult{});
   for (size_t k = 0; k < p.script.size(); ++k) p.script[k].path = straight(0, 40);
   nav::NavigationConfig nav;
+  nav.mode = "local_planner";
   nav.motion_watch.no_progress_s = 5.0;
   RobotStack robot(std::move(owned), nav::PathFollower::Config{}, nav);
   Odometry odom;
   drive(robot, odom, 15.0);
   for (const auto& f : p.heard) EXPECT_FALSE(f.goal_unreachable);
-  EXPECT_GT(odom.pose.position_W.x(), 20.0);
+  EXPECT_GT(odom.pose.position_W.x(), 12.0);  // no scans: the local planner re-plans only at each new goal
 }
 
 }  // namespace

@@ -4,7 +4,8 @@
 // commanded motion did not happen is remembered as blocked (points ahead of
 // the body in the commanded direction, beside the scan-built terrain map,
 // so the local planner picks another motion), and a goal the robot makes no
-// progress towards for a while is reported as unreachable.
+// progress towards for a while (standing still, or shuttling to and fro in
+// one place) is reported as unreachable.
 
 #include <Eigen/Core>
 #include <deque>
@@ -25,9 +26,10 @@ class MotionWatch {
     double front_offset_m = 0.4;
     double half_width_m = 0.25;
     double point_height_m = 0.5;  // as terrain points this high above the ground
-    // Unreachable: with a goal, the base moved less than progress_m in the last no_progress_s.
+    // Unreachable: with a goal, the base stayed within progress_m of its
+    // mean position over the last no_progress_s (standing, or shuttling).
     double no_progress_s = 10.0;
-    double progress_m = 1.0;
+    double progress_m = 1.5;
     int max_points = 3000;  // the memory's size (oldest forgotten first)
     static void fields(auto& v, auto& c) {
       v("no_progress_s", c.no_progress_s);

@@ -17,6 +17,7 @@
 #include "oto/nav/cmu_follower.hpp"
 #include "oto/nav/local_planner.hpp"
 #include "oto/nav/motion_watch.hpp"
+#include "oto/nav/safety_check.hpp"
 #include "oto/nav/path_follower.hpp"
 #include "oto/nav/terrain_map.hpp"
 
@@ -33,6 +34,7 @@ struct NavigationConfig {
   LocalPlanner::Config local_planner;
   CmuFollower::Config path_follower;
   MotionWatch::Config motion_watch;  // ours, both modes: blocked places, goals given up
+  SafetyCheck::Config safety;        // ours, local_planner mode: commands checked against the points
   static void fields(auto& v, auto& c) {
     v("mode", c.mode);
     v("waypoint_ahead_m", c.waypoint_ahead_m);
@@ -41,6 +43,7 @@ struct NavigationConfig {
     v.section("local_planner", c.local_planner);
     v.section("path_follower", c.path_follower);
     v.section("motion_watch", c.motion_watch);
+    v.section("safety", c.safety);
   }
   void validate() const;  // throws std::invalid_argument naming the key
 };
