@@ -40,6 +40,7 @@ oto_planner_test(test_ground_path planner/test_ground_path.cpp)
 oto_planner_test(test_cell_map planner/test_cell_map.cpp)
 oto_planner_test(test_viewpoint_commitment planner/test_viewpoint_commitment.cpp)
 oto_planner_test(test_lookahead planner/test_lookahead.cpp)
+oto_planner_test(test_viewpoint_selection planner/test_viewpoint_selection.cpp)
 
 oto_test(test_raycaster sim/test_raycaster.cpp)
 oto_test(test_lidar sim/test_lidar.cpp)

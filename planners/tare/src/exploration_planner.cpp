@@ -258,6 +258,10 @@ bool ExplorationPlanner::ground_stage(Cycle& c, CycleReport& report) {
 void ExplorationPlanner::viewpoint_stage(Cycle& c, CycleReport& report) {
   const auto t0 = WallClock::now();
   c.local = build_viewpoints(trav_, coverage_, frontiers_, *c.field, c.base_W, config_.viewpoints, &blocked_sight_);
+  if (config_.lookahead.waypoint_mode()) {
+    mark_visited(c.track_W);
+    drop_visited(c.local);
+  }
   report.viewpoint_candidates = c.local.num_candidates;
   report.target_blocks = c.local.targets.size();
   for (const auto& t : c.local.targets) report.target_weight += t.weight;
@@ -361,13 +365,12 @@ void ExplorationPlanner::local_tour_stage(const Pose2_5& robot, Cycle& c, CycleR
   if (config_.lookahead.waypoint_mode()) {
     costs.closed = true;  // TARE's loop through the robot
     // TARE's tour passes its previous lookahead point (priced in straight lines here).
-    // Only while it would be kept: once the robot is near it, a tour still
-    // passing it turns back there.
+    // TARE ties its previous lookahead to the robot in the tour (a dummy
+    // node at no cost to both) whenever it lies in the horizon.
     const auto& prev = lookahead_.previous();
-    if (prev && lookahead_.keeps(*prev, c.base_W, heading_of_motion(c), local.horizon_W)) {
+    if (prev && local.horizon_W.contains(*prev)) {
       const Eigen::Vector3d l = *prev;
       costs.extra_to = [&local, l](int i) { return (local.viewpoints[i].base_W - l).norm(); };
-      costs.extra_from_robot = (c.base_W - l).norm();
     }
   }
   c.tour = select_local_tour(local, config_.selection, ranking.utility, costs, local_solver_, rng_);
@@ -399,9 +402,11 @@ void ExplorationPlanner::goal_stage(Cycle& c, CycleReport& report) {
   const auto t0 = WallClock::now();
   if (navigation().goal_unreachable) {
     // The robot could not get on towards the goal: what the viewpoint being
-    // driven to promised is given up, and the global goal chosen afresh.
+    // driven to promised is given up, and a global goal being driven to
+    // counts as unreachable until a local viewpoint there shows it again.
     for (size_t cell : commitment_.arrive(c.local)) coverage_.give_up(cell);
     lookahead_.reset();
+    if (global_commit_) subspaces_.mark_unreachable(*global_commit_);
     global_commit_.reset();
   }
   check_global_commitment(c);
@@ -571,7 +576,49 @@ LookaheadPath ExplorationPlanner::path_along(const Cycle& c, const std::vector<i
   return out;
 }
 
+int64_t ExplorationPlanner::visited_key(const Eigen::Vector3d& p_W) {
+  const auto q = [](double v, double step) { return static_cast<int64_t>(std::floor(v / step)) & 0x1FFFFF; };
+  return (q(p_W.x(), 1.0) << 42) | (q(p_W.y(), 1.0) << 21) | q(p_W.z() + 0.5, 2.0);
+}
+
+void ExplorationPlanner::mark_visited(const std::vector<Eigen::Vector3d>& track_W) {
+  const double r = config_.lookahead.visited_radius_m;
+  const int n = static_cast<int>(std::ceil(r)) + 1;
+  for (const Eigen::Vector3d& p : track_W)
+    for (int dx = -n; dx <= n; ++dx)
+      for (int dy = -n; dy <= n; ++dy) {
+        // A column counts when its centre is within the radius.
+        const Eigen::Vector3d q(std::floor(p.x()) + dx + 0.5, std::floor(p.y()) + dy + 0.5, p.z());
+        if ((q - p).head<2>().norm() <= r) visited_columns_.insert(visited_key(q));
+      }
+}
+
+void ExplorationPlanner::drop_visited(LocalViewpoints& local) {
+  std::vector<char> seen(local.targets.size(), 0);
+  std::erase_if(local.viewpoints, [&](const Viewpoint& v) {
+    if (!visited_columns_.count(visited_key(v.base_W))) return false;
+    for (int t : v.targets) seen[t] = 1;
+    return true;
+  });
+  // What the visited viewpoints see is covered from now on, and worth
+  // nothing to the others this cycle.
+  for (size_t t = 0; t < local.targets.size(); ++t) {
+    if (!seen[t]) continue;
+    for (size_t cell : local.targets[t].cells) coverage_.give_up(cell);
+    local.targets[t].weight = 0;
+  }
+  for (Viewpoint& v : local.viewpoints) {
+    v.gain = 0;
+    for (int t : v.targets) v.gain += local.targets[t].weight;
+  }
+  std::erase_if(local.viewpoints, [](const Viewpoint& v) { return v.gain <= 0; });
+}
+
+// The direction forward and backward are scored against: the one the last
+// waypoint was sent in, as the ROS 2 release does (the robot's heading,
+// which two-way drive reverses, only before there is one).
 Eigen::Vector2d ExplorationPlanner::heading_of_motion(const Cycle& c) const {
+  if (lookahead_dir_) return *lookahead_dir_;
   const Eigen::Vector2d heading(std::cos(c.yaw_rad), std::sin(c.yaw_rad));
   return moving_forward_ ? heading : Eigen::Vector2d(-heading);
 }
@@ -589,15 +636,17 @@ void ExplorationPlanner::set_lookahead(const Cycle& c, const LookaheadPath* forw
   in.motion_dir = heading_of_motion(c);
   in.forward = forward;
   in.backward = backward;
-  // In sight: the body fits along the straight line (TARE asks its
-  // collision grid whether the point is in the current frame's line of sight).
-  in.in_sight = [&](const Eigen::Vector3d& p) {
-    return straight_traversable(trav_, c.base_W, p, trav_.hard_clearance_m());
-  };
+  // In sight: the straight line runs over traversable floor (TARE asks its
+  // collision grid whether the point is in the current frame's line of
+  // sight; a clearance beyond the body's would cut every line short where
+  // the robot stands close to a wall).
+  in.in_sight = [&](const Eigen::Vector3d& p) { return straight_traversable(trav_, c.base_W, p); };
   const Eigen::AlignedBox3d& h = c.local.horizon_W;
   in.in_horizon = [&](const Eigen::Vector3d& p) { return h.contains(p); };
   if (const auto r = lookahead_.choose(in)) {
     report.waypoint_W = r->waypoint_W;
+    const Eigen::Vector2d d = (r->waypoint_W - c.base_W).head<2>();
+    if (d.norm() > 1e-6) lookahead_dir_ = d.normalized();
     report.lookahead_W = r->lookahead_W;
     report.lookahead_kept = r->kept_previous;
   }

@@ -43,19 +43,26 @@ std::vector<int> greedy_cover(const LocalViewpoints& local, const SelectionConfi
 
 LocalTour order(const std::vector<int>& chosen, const LocalViewpoints& local, const TourCosts& costs,
                 const atsp::AtspSolver& solver) {
-  // Nodes: 0 = robot, 1..k = viewpoints, k+1 = exit (if any), then the extra stop (if any).
+  // Nodes: 0 = robot, 1..k = viewpoints, k+1 = exit (if any), then the
+  // extra stop and a dummy (if any). The dummy costs nothing to the robot
+  // and to the extra stop and a prohibitive amount to anything else, so the
+  // two are neighbours in every order (TARE ties its lookahead to the robot
+  // so).
   const int k = static_cast<int>(chosen.size());
   const bool has_exit = static_cast<bool>(costs.to_exit);
   const bool has_extra = static_cast<bool>(costs.extra_to);
   atsp::AtspProblem p;
-  p.n = k + 1 + (has_exit ? 1 : 0) + (has_extra ? 1 : 0);
-  const int extra = has_extra ? p.n - 1 : -1;
+  p.n = k + 1 + (has_exit ? 1 : 0) + (has_extra ? 2 : 0);
+  const int extra = has_extra ? p.n - 2 : -1, dummy = has_extra ? p.n - 1 : -1;
   p.cost.assign(static_cast<size_t>(p.n) * p.n, 0.0);
   if (has_extra) {
-    p.at(0, extra) = costs.extra_from_robot;
-    p.at(extra, 0) = costs.extra_from_robot;
+    constexpr double kNever = 1e6;
+    for (int j = 0; j < p.n; ++j) p.at(dummy, j) = p.at(j, dummy) = kNever;
+    p.at(dummy, 0) = p.at(0, dummy) = p.at(dummy, extra) = p.at(extra, dummy) = 0.0;
+    p.at(0, extra) = p.at(extra, 0) = kNever;
     for (int i = 0; i < k; ++i) p.at(i + 1, extra) = p.at(extra, i + 1) = costs.extra_to(chosen[i]);
-    if (has_exit) p.at(k + 1, extra) = p.at(extra, k + 1) = 1e6;  // the exit stays the end
+    if (has_exit) p.at(k + 1, extra) = p.at(extra, k + 1) = kNever;  // the exit stays the end
+    p.at(dummy, dummy) = p.at(extra, extra) = 0.0;
   }
   for (int i = 0; i < k; ++i) {
     const double robot_leg = local.viewpoints[chosen[i]].path_distance_m;

@@ -9,6 +9,7 @@
 #include <random>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "oto/atsp/atsp.hpp"
@@ -162,6 +163,15 @@ class ExplorationPlanner : public Planner {
   ViewpointCommitment commitment_;  // the local tour's first viewpoint being driven to
   std::vector<Eigen::Vector3d> track_since_plan_W_;  // base positions at the scans since the last plan
   Lookahead lookahead_;
+  std::optional<Eigen::Vector2d> lookahead_dir_;  // the bearing of the last waypoint, from where it was chosen
+  // TARE's visited viewpoints (lookahead mode): 1 m columns (in 2 m layers)
+  // within the visited radius of a position the robot's base has had. A
+  // viewpoint there is visited: what it sees counts as covered (its target
+  // cells are given up) and it is no longer a candidate.
+  std::unordered_set<int64_t> visited_columns_;
+  static int64_t visited_key(const Eigen::Vector3d& p_W);
+  void mark_visited(const std::vector<Eigen::Vector3d>& track_W);
+  void drop_visited(LocalViewpoints& local);
   bool moving_forward_ = true;  // TARE: flips when the odometry's speed passes -/+0.1 m/s
   std::optional<size_t> global_commit_;  // subspace being driven to in global mode
   double global_commit_time_s_ = 0.0;

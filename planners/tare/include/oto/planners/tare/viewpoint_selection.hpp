@@ -49,10 +49,10 @@ struct TourCosts {
   // Without an exit: a loop back to the robot (TARE's local tour) instead of
   // an open tour whose return is free.
   bool closed = false;
-  // An extra stop every tour passes (TARE: its previous lookahead point),
-  // if extra_to is set: its cost to (and from) each viewpoint, and from the robot.
+  // An extra stop every tour passes right before or after the robot (TARE:
+  // its previous lookahead point), if extra_to is set: its cost to (and
+  // from) each viewpoint.
   std::function<double(int)> extra_to;
-  double extra_from_robot = 0.0;
 };
 
 std::optional<LocalTour> select_local_tour(const LocalViewpoints& local, const SelectionConfig& config,
