@@ -41,10 +41,18 @@ cmp "$T/whole/table.csv" "$T/merged/table.csv" && echo "ok   2 shards merged: sa
 "$BENCH" "${COMMON[@]}" --jobs 2 --out "$T/killed" > "$T/killed.log" 2>&1 &
 pid=$!
 # Wait for a finished trial and then for a trial that is running (both first
-# trials may end together, and the next ones take a moment to start).
+# trials may end together, and the next ones take a moment to start). A
+# trial is finished once its folder holds summary.json; a running trial's
+# staging folder (seed-N.partial-PID) gets one just before it ends.
+finished_trial() {
+  local f
+  for f in "$T"/killed/mini/*/seed-*/summary.json; do
+    [[ -f "$f" && "$f" != *.partial-* ]] && return 0
+  done
+  return 1
+}
 for _ in $(seq 1 600); do
-  compgen -G "$T/killed/mini/*/seed-*/summary.json" > /dev/null &&
-    pgrep -f -- "--out $T/killed/" > /dev/null && break
+  finished_trial && pgrep -f -- "--out $T/killed/" > /dev/null && break
   sleep 0.1
 done
 kill -TERM "$pid"
