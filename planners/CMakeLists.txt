@@ -11,6 +11,7 @@ target_link_libraries(oto_planner_api INTERFACE oto_core oto_perception)
 add_library(oto_tare
   tare/src/cycle_report.cpp
   tare/src/exploration_planner.cpp
+  tare/src/exploration_lookahead.cpp
   tare/src/strategies.cpp
   tare/src/frontier_inspection.cpp
   tare/src/lookahead.cpp

@@ -1,0 +1,144 @@
+// TARE's waypoint mode of the hierarchical planner (lookahead.hpp): the
+// visited viewpoints, the paths round the local tour and the lookahead.
+#include <algorithm>
+#include <cmath>
+
+#include "oto/planners/tare/exploration_planner.hpp"
+
+namespace oto::planners::tare {
+
+// TARE's local tour is a loop through the robot: the waypoint may lie
+// either way round it, on the path to the first viewpoint not yet visited
+// or on the path to the last.
+void ExplorationPlanner::drive_local_lookahead(Cycle& c, CycleReport& report) {
+  global_commit_.reset();
+  report.selected_viewpoints = c.tour->viewpoints.size();
+  report.tour_gain = c.tour->covered_gain;
+  report.mode = "local";
+  std::vector<int> left;
+  for (int v : c.tour->viewpoints) {
+    const Viewpoint& vp = c.local.viewpoints[v];
+    // TARE marks every viewpoint within its neighbour range of the robot's
+    // positions visited, whatever lies between.
+    if (!commitment_.reached_along(vp.base_W, c.track_W)) {
+      left.push_back(v);
+      continue;
+    }
+    // What it promised and the scans did not deliver is given up.
+    for (int t : vp.targets)
+      for (size_t cell : c.local.targets[t].cells) coverage_.give_up(cell);
+  }
+  if (left.empty()) return;  // the next cycle's tour, without them
+  commitment_.commit(c.local, left.front(), c.t_s);  // what to give up if it proves unreachable
+  // The stops round the loop: -1 is the previous lookahead (if the tour holds it).
+  std::vector<int> stops;
+  const std::vector<int>& order = c.tour->viewpoints;
+  for (size_t k = 0; k <= order.size(); ++k) {
+    if (c.tour->extra_before == static_cast<int>(k)) stops.push_back(-1);
+    if (k < order.size() && std::find(left.begin(), left.end(), order[k]) != left.end()) stops.push_back(order[k]);
+  }
+  const bool loop = !c.global_goal;
+  const LookaheadPath forward = path_along(c, stops);
+  std::reverse(stops.begin(), stops.end());
+  const LookaheadPath backward = loop ? path_along(c, stops) : LookaheadPath{};
+  set_lookahead(c, &forward, loop ? &backward : nullptr, report);
+}
+
+// From the robot through stops up to the first viewpoint (-1: the previous lookahead).
+LookaheadPath ExplorationPlanner::path_along(const Cycle& c, const std::vector<int>& stops) {
+  LookaheadPath out;
+  std::optional<size_t> from;  // none: the robot's start cell
+  for (int s : stops) {
+    const std::optional<size_t> to = s >= 0 ? std::optional<size_t>(c.local.viewpoints[s].floor_cell)
+                                            : trav_.floor_near(*lookahead_.previous(), 1.0, 0.6);
+    if (!to) continue;
+    const auto grid = from ? search_.astar(*from, *to, 100'000) : c.field->path_to(*to);
+    if (!grid) break;
+    const Path leg = smooth(grid->cells);
+    for (size_t k = out.points_W.empty() ? 0 : 1; k < leg.waypoints_W.size(); ++k) out.append(leg.waypoints_W[k], false);
+    from = to;
+    if (s >= 0) {
+      out.viewpoint.back() = 1;
+      break;
+    }
+  }
+  return out;
+}
+
+int64_t ExplorationPlanner::visited_key(const Eigen::Vector3d& p_W) {
+  const auto q = [](double v, double step) { return static_cast<int64_t>(std::floor(v / step)) & 0x1FFFFF; };
+  return (q(p_W.x(), 1.0) << 42) | (q(p_W.y(), 1.0) << 21) | q(p_W.z() + 0.5, 2.0);
+}
+
+void ExplorationPlanner::mark_visited(const std::vector<Eigen::Vector3d>& track_W) {
+  const double r = config_.lookahead.visited_radius_m;
+  const int n = static_cast<int>(std::ceil(r)) + 1;
+  for (const Eigen::Vector3d& p : track_W)
+    for (int dx = -n; dx <= n; ++dx)
+      for (int dy = -n; dy <= n; ++dy) {
+        // A column counts when its centre is within the radius.
+        const Eigen::Vector3d q(std::floor(p.x()) + dx + 0.5, std::floor(p.y()) + dy + 0.5, p.z());
+        if ((q - p).head<2>().norm() <= r) visited_columns_.insert(visited_key(q));
+      }
+}
+
+void ExplorationPlanner::drop_visited(LocalViewpoints& local) {
+  std::vector<char> seen(local.targets.size(), 0);
+  std::erase_if(local.viewpoints, [&](const Viewpoint& v) {
+    if (!visited_columns_.count(visited_key(v.base_W))) return false;
+    for (int t : v.targets) seen[t] = 1;
+    return true;
+  });
+  // What the visited viewpoints see is covered from now on, and worth
+  // nothing to the others this cycle.
+  for (size_t t = 0; t < local.targets.size(); ++t) {
+    if (!seen[t]) continue;
+    for (size_t cell : local.targets[t].cells) coverage_.give_up(cell);
+    local.targets[t].weight = 0;
+  }
+  for (Viewpoint& v : local.viewpoints) {
+    v.gain = 0;
+    for (int t : v.targets) v.gain += local.targets[t].weight;
+  }
+  std::erase_if(local.viewpoints, [](const Viewpoint& v) { return v.gain <= 0; });
+}
+
+// The direction forward and backward are scored against: the one the last
+// waypoint was sent in, as the ROS 2 release does (the robot's heading,
+// which two-way drive reverses, only before there is one).
+Eigen::Vector2d ExplorationPlanner::heading_of_motion(const Cycle& c) const {
+  if (lookahead_dir_) return *lookahead_dir_;
+  const Eigen::Vector2d heading(std::cos(c.yaw_rad), std::sin(c.yaw_rad));
+  return moving_forward_ ? heading : Eigen::Vector2d(-heading);
+}
+
+LookaheadPath ExplorationPlanner::lookahead_path(const std::vector<Eigen::Vector3d>& points_W) const {
+  LookaheadPath p;
+  for (const Eigen::Vector3d& q : points_W) p.append(q, false);
+  return p;
+}
+
+void ExplorationPlanner::set_lookahead(const Cycle& c, const LookaheadPath* forward, const LookaheadPath* backward,
+                                       CycleReport& report) {
+  Lookahead::Input in;
+  in.robot_W = c.base_W;
+  in.motion_dir = heading_of_motion(c);
+  in.forward = forward;
+  in.backward = backward;
+  // In sight: the straight line runs over traversable floor (TARE asks its
+  // collision grid whether the point is in the current frame's line of
+  // sight; a clearance beyond the body's would cut every line short where
+  // the robot stands close to a wall).
+  in.in_sight = [&](const Eigen::Vector3d& p) { return straight_traversable(trav_, c.base_W, p); };
+  const Eigen::AlignedBox3d& h = c.local.horizon_W;
+  in.in_horizon = [&](const Eigen::Vector3d& p) { return h.contains(p); };
+  if (const auto r = lookahead_.choose(in)) {
+    report.waypoint_W = r->waypoint_W;
+    const Eigen::Vector2d d = (r->waypoint_W - c.base_W).head<2>();
+    if (d.norm() > 1e-6) lookahead_dir_ = d.normalized();
+    report.lookahead_W = r->lookahead_W;
+    report.lookahead_kept = r->kept_previous;
+  }
+}
+
+}  // namespace oto::planners::tare
