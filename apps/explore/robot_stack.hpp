@@ -61,7 +61,7 @@ class RobotStack : public sim::Robot {
     if (r.status == planners::PlanStatus::kDone) return sim::RobotStatus::kDone;
     if (r.status == planners::PlanStatus::kStuck) return sim::RobotStatus::kStuck;
     Path goal = std::move(r.path);
-    if (goal.empty() && r.waypoint_W)  // straight to the point: navigation has no local planner yet
+    if (goal.empty() && r.waypoint_W)  // a waypoint: navigation heads for it (the local planner picks the way)
       goal.waypoints_W = {odom.pose.position_W, *r.waypoint_W};
     if (!goal.empty()) {
       waiting_ = std::move(goal);

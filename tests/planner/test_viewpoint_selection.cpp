@@ -1,5 +1,6 @@
-// select_local_tour: the closed loop through the robot and the extra stop
-// tied to the robot (TARE's previous lookahead), on viewpoints along a line.
+// select_local_tour: the closed loop through the robot, the extra stop tied
+// to the robot (TARE's previous lookahead) and the exit and entry of a global
+// loop, on viewpoints along a line.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,7 +65,7 @@ TEST(ViewpointSelection, TheExtraStopIsTheRobotsNeighbourRoundTheLoop) {
   Fixture f;
   f.costs.closed = true;
   const double l = -8;  // far west: cheaper elsewhere in the loop, but tied to the robot
-  f.costs.extra_to = [&](int i) { return std::abs(f.local.viewpoints[i].base_W.x() - l); };
+  f.costs.extra_W = Eigen::Vector3d(l, 0, 0);
   auto t = f.run();
   ASSERT_TRUE(t);
   const int n = static_cast<int>(t->viewpoints.size());
@@ -76,13 +77,48 @@ TEST(ViewpointSelection, TheExtraStopIsTheRobotsNeighbourRoundTheLoop) {
 
 TEST(ViewpointSelection, WithAnExitTheExtraStopComesFirst) {
   Fixture f;
-  f.costs.to_exit = [&](int i) { return std::abs(f.local.viewpoints[i].base_W.x() - 10.0); };
-  const double l = 3;  // between the viewpoints: an open path would put it anywhere
-  f.costs.extra_to = [&](int i) { return std::abs(f.local.viewpoints[i].base_W.x() - l); };
+  f.costs.exit_W = Eigen::Vector3d(10, 0, 0);
+  f.costs.extra_W = Eigen::Vector3d(3, 0, 0);  // between the viewpoints: an open path would put it anywhere
   auto t = f.run();
   ASSERT_TRUE(t);
   EXPECT_EQ(t->extra_before, 0);
   EXPECT_DOUBLE_EQ(f.x(*t, static_cast<size_t>(t->viewpoints.size() - 1)), 6.0);  // the exit is east
+}
+
+// TARE's loop with a global path: out of the horizon at the exit, back in at
+// the entry; the viewpoints on each side lie between the robot and that end.
+TEST(ViewpointSelection, ALoopWithAnEntryRunsFromTheExitToTheEntryThroughTheRobot) {
+  Fixture f;
+  f.costs.closed = true;
+  f.costs.exit_W = Eigen::Vector3d(10, 0, 0);
+  f.costs.entry_W = Eigen::Vector3d(-10, 0, 0);
+  auto t = f.run();
+  ASSERT_TRUE(t);
+  ASSERT_EQ(t->viewpoints.size(), 4u);
+  EXPECT_DOUBLE_EQ(t->length_m, 2 + 2 + 2 + 4 + 0 + 7 + 3);  // the exit and entry are joined for free
+  ASSERT_GE(t->boundary_before, 0);
+  // East of the robot towards the exit, west towards the entry, whichever way round.
+  const size_t b = static_cast<size_t>(t->boundary_before);
+  for (size_t k = 0; k < t->viewpoints.size(); ++k) {
+    const bool exit_side = (k < b) == t->exit_first;
+    EXPECT_EQ(f.x(*t, k) > 0, exit_side) << "viewpoint " << k << " at x = " << f.x(*t, k);
+  }
+}
+
+TEST(ViewpointSelection, WithAnEntryTheExtraStopStaysTheRobotsNeighbour) {
+  Fixture f;
+  f.costs.closed = true;
+  f.costs.exit_W = Eigen::Vector3d(10, 0, 0);
+  f.costs.entry_W = Eigen::Vector3d(-10, 0, 0);
+  f.costs.extra_W = Eigen::Vector3d(-8, 0, 0);  // beyond the west viewpoint, near the entry
+  auto t = f.run();
+  ASSERT_TRUE(t);
+  const int n = static_cast<int>(t->viewpoints.size());
+  EXPECT_TRUE(t->extra_before == 0 || t->extra_before == n) << t->extra_before;
+  // Robot, -8, the entry and exit, 6, 4, 2, -3 and back (or the reverse):
+  // the extra stop sits between the robot and the entry.
+  EXPECT_DOUBLE_EQ(t->length_m, 0 + 2 + 0 + 4 + 2 + 2 + 5 + 3);
+  EXPECT_EQ(t->boundary_before, t->extra_before);
 }
 
 }  // namespace

@@ -30,27 +30,52 @@ void ExplorationPlanner::drive_local_lookahead(Cycle& c, CycleReport& report) {
   }
   if (left.empty()) return;  // the next cycle's tour, without them
   commitment_.commit(c.local, left.front(), c.t_s);  // what to give up if it proves unreachable
-  // The stops round the loop: -1 is the previous lookahead (if the tour holds it).
+  // The stops round the loop (kPrevious: the previous lookahead, if the tour
+  // holds it) and where it leaves the horizon and comes back, if it does.
   std::vector<int> stops;
+  int boundary = -1;
   const std::vector<int>& order = c.tour->viewpoints;
   for (size_t k = 0; k <= order.size(); ++k) {
-    if (c.tour->extra_before == static_cast<int>(k)) stops.push_back(-1);
+    // The previous lookahead is the robot's neighbour: first or last round the loop.
+    const bool extra_here = c.tour->extra_before == static_cast<int>(k);
+    if (extra_here && k == 0) stops.push_back(kPrevious);
+    if (c.tour->boundary_before == static_cast<int>(k)) boundary = static_cast<int>(stops.size());
+    if (extra_here && k > 0) stops.push_back(kPrevious);
     if (k < order.size() && std::find(left.begin(), left.end(), order[k]) != left.end()) stops.push_back(order[k]);
   }
-  const bool loop = !c.global_goal;
-  const LookaheadPath forward = path_along(c, stops);
-  std::reverse(stops.begin(), stops.end());
-  const LookaheadPath backward = loop ? path_along(c, stops) : LookaheadPath{};
-  set_lookahead(c, &forward, loop ? &backward : nullptr, report);
+  LookaheadPath forward, backward;
+  if (boundary < 0) {
+    forward = path_along(c, stops);
+    std::reverse(stops.begin(), stops.end());
+    backward = path_along(c, stops);
+  } else {
+    // TARE's local path runs from the exit to the entry through the robot:
+    // forward to the one, backward to the other.
+    std::vector<int> ahead(stops.begin(), stops.begin() + boundary), behind(stops.begin() + boundary, stops.end());
+    std::reverse(behind.begin(), behind.end());
+    const bool exit_first = c.tour->exit_first;
+    ahead.push_back(exit_first ? kExit : kEntry);
+    behind.push_back(exit_first ? kEntry : kExit);
+    forward = path_along(c, ahead);
+    backward = path_along(c, behind);
+  }
+  set_lookahead(c, &forward, &backward, report);
 }
 
-// From the robot through stops up to the first viewpoint (-1: the previous lookahead).
+// From the robot through stops up to the first viewpoint (or the exit or entry).
 LookaheadPath ExplorationPlanner::path_along(const Cycle& c, const std::vector<int>& stops) {
   LookaheadPath out;
   std::optional<size_t> from;  // none: the robot's start cell
   for (int s : stops) {
-    const std::optional<size_t> to = s >= 0 ? std::optional<size_t>(c.local.viewpoints[s].floor_cell)
-                                            : trav_.floor_near(*lookahead_.previous(), 1.0, 0.6);
+    std::optional<size_t> to;
+    if (s >= 0) {
+      to = c.local.viewpoints[s].floor_cell;
+    } else if (s == kPrevious) {
+      to = trav_.floor_near(*lookahead_.previous(), 1.0, 0.6);
+    } else {
+      const std::optional<size_t>& subspace = s == kExit ? c.global_goal : c.global_entry;
+      if (subspace) to = subspaces_.goal(*subspace);
+    }
     if (!to) continue;
     const auto grid = from ? search_.astar(*from, *to, 100'000) : c.field->path_to(*to);
     if (!grid) break;

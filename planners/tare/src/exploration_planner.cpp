@@ -309,6 +309,7 @@ void ExplorationPlanner::global_stage(Cycle& c, CycleReport& report) {
       const double via = from(na)[nb] + (roadmap_.node(na) - a).norm() + (roadmap_.node(nb) - b).norm();
       return std::isfinite(via) ? std::max(via, (a - b).norm()) : 1e6 + (a - b).norm();
     };
+    const bool loop = config_.lookahead.waypoint_mode();
     atsp::AtspProblem p;
     p.n = static_cast<int>(exploring.size()) + 1;
     p.cost.assign(static_cast<size_t>(p.n) * p.n, 0.0);
@@ -318,10 +319,13 @@ void ExplorationPlanner::global_stage(Cycle& c, CycleReport& report) {
         const int ni = i == 0 ? robot_node : node[i - 1], nj = j == 0 ? robot_node : node[j - 1];
         const Eigen::Vector3d& a = i == 0 ? c.base_W : goal_W[i - 1];
         const Eigen::Vector3d& b = j == 0 ? c.base_W : goal_W[j - 1];
-        p.at(i, j) = j == 0 ? 0.0 : cost(ni, a, nj, b);  // open tour: returning is free
+        // Ours: an open tour (returning is free). TARE's (lookahead mode): a
+        // loop from the robot back to it.
+        p.at(i, j) = j == 0 && !loop ? 0.0 : cost(ni, a, nj, b);
       }
-    const atsp::AtspSolution tour = solver_.solve_path(p, 0);
+    const atsp::AtspSolution tour = loop ? solver_.solve_tour(p) : solver_.solve_path(p, 0);
     if (tour.order.size() > 1) c.global_goal = exploring[tour.order[1] - 1];
+    if (loop && tour.order.size() > 1) c.global_entry = exploring[tour.order.back() - 1];
   }
   report.times.global_ms = ms_since(t0);
 }
@@ -357,21 +361,16 @@ void ExplorationPlanner::local_tour_stage(const Pose2_5& robot, Cycle& c, CycleR
     }
     return it->second;
   };
-  if (c.global_goal) {
-    const Eigen::Vector3d g = trav_.base_W(*subspaces_.goal(*c.global_goal));
-    costs.to_exit = [&, g](int i) { return (local.viewpoints[i].base_W - g).norm(); };
-  }
+  costs.robot_W = c.base_W;
+  if (c.global_goal) costs.exit_W = trav_.base_W(*subspaces_.goal(*c.global_goal));
   if (ranking.from_robot) costs.from_robot = ranking.from_robot;
   if (config_.lookahead.waypoint_mode()) {
     costs.closed = true;  // TARE's loop through the robot
-    // TARE's tour passes its previous lookahead point (priced in straight lines here).
+    if (c.global_goal && c.global_entry) costs.entry_W = trav_.base_W(*subspaces_.goal(*c.global_entry));
     // TARE ties its previous lookahead to the robot in the tour (a dummy
     // node at no cost to both) whenever it lies in the horizon.
     const auto& prev = lookahead_.previous();
-    if (prev && local.horizon_W.contains(*prev)) {
-      const Eigen::Vector3d l = *prev;
-      costs.extra_to = [&local, l](int i) { return (local.viewpoints[i].base_W - l).norm(); };
-    }
+    if (prev && local.horizon_W.contains(*prev)) costs.extra_W = *prev;
   }
   c.tour = select_local_tour(local, config_.selection, ranking.utility, costs, local_solver_, rng_);
   report.times.selection_ms = ms_since(t0);

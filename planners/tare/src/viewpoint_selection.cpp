@@ -41,48 +41,75 @@ std::vector<int> greedy_cover(const LocalViewpoints& local, const SelectionConfi
   return chosen;
 }
 
+constexpr double kNever = 1e6;
+
+// Ties a and b together in every tour: a dummy node costing nothing to them
+// and prohibitively much to anything else sits between them.
+void tie(atsp::AtspProblem& p, int a, int b, int dummy) {
+  for (int j = 0; j < p.n; ++j) p.at(dummy, j) = p.at(j, dummy) = kNever;
+  p.at(dummy, a) = p.at(a, dummy) = p.at(dummy, b) = p.at(b, dummy) = 0.0;
+  p.at(a, b) = p.at(b, a) = kNever;
+  p.at(dummy, dummy) = 0.0;
+}
+
 LocalTour order(const std::vector<int>& chosen, const LocalViewpoints& local, const TourCosts& costs,
                 const atsp::AtspSolver& solver) {
-  // Nodes: 0 = robot, 1..k = viewpoints, k+1 = exit (if any), then the
-  // extra stop and a dummy (if any). The dummy costs nothing to the robot
-  // and to the extra stop and a prohibitive amount to anything else, so the
-  // two are neighbours in every order (TARE ties its lookahead to the robot
-  // so).
+  // Nodes: 0 = robot, 1..k = viewpoints, then the exit, the entry, the extra
+  // stop and the dummies that tie the extra stop to the robot (TARE ties its
+  // lookahead to the robot so) and the entry to the exit, as present.
   const int k = static_cast<int>(chosen.size());
-  const bool has_exit = static_cast<bool>(costs.to_exit);
-  const bool has_extra = static_cast<bool>(costs.extra_to);
+  const bool has_exit = costs.exit_W.has_value();
+  const bool has_entry = has_exit && costs.closed && costs.entry_W.has_value();
+  const bool has_extra = costs.extra_W.has_value();
+  int n = k + 1;
+  const int exit = has_exit ? n++ : -1;
+  const int entry = has_entry ? n++ : -1;
+  const int extra = has_extra ? n++ : -1;
+  const int extra_dummy = has_extra ? n++ : -1;
+  const int gate = has_entry ? n++ : -1;
   atsp::AtspProblem p;
-  p.n = k + 1 + (has_exit ? 1 : 0) + (has_extra ? 2 : 0);
-  const int extra = has_extra ? p.n - 2 : -1, dummy = has_extra ? p.n - 1 : -1;
+  p.n = n;
   p.cost.assign(static_cast<size_t>(p.n) * p.n, 0.0);
-  if (has_extra) {
-    constexpr double kNever = 1e6;
-    for (int j = 0; j < p.n; ++j) p.at(dummy, j) = p.at(j, dummy) = kNever;
-    p.at(dummy, 0) = p.at(0, dummy) = p.at(dummy, extra) = p.at(extra, dummy) = 0.0;
-    p.at(0, extra) = p.at(extra, 0) = kNever;
-    for (int i = 0; i < k; ++i) p.at(i + 1, extra) = p.at(extra, i + 1) = costs.extra_to(chosen[i]);
-    if (has_exit) p.at(k + 1, extra) = p.at(extra, k + 1) = kNever;  // the exit stays the end
-    p.at(dummy, dummy) = p.at(extra, extra) = 0.0;
-  }
+  // Straight-line legs of the fixed stops (robot, exit, entry, extra).
+  const auto where = [&](int node) -> Eigen::Vector3d {
+    if (node >= 1 && node <= k) return local.viewpoints[chosen[node - 1]].base_W;
+    if (node == exit) return *costs.exit_W;
+    if (node == entry) return *costs.entry_W;
+    if (node == extra) return *costs.extra_W;
+    return costs.robot_W;
+  };
+  const auto straight = [&](int a, int b) { p.at(a, b) = p.at(b, a) = (where(a) - where(b)).norm(); };
   for (int i = 0; i < k; ++i) {
     const double robot_leg = local.viewpoints[chosen[i]].path_distance_m;
     p.at(0, i + 1) = costs.from_robot ? costs.from_robot(chosen[i]) : robot_leg;
     p.at(i + 1, 0) = robot_leg;
     for (int j = 0; j < k; ++j)
       if (i != j) p.at(i + 1, j + 1) = costs.between(chosen[i], chosen[j]);
-    if (has_exit) {
-      p.at(i + 1, k + 1) = costs.to_exit(chosen[i]);
-      p.at(k + 1, i + 1) = p.at(i + 1, k + 1);
-    }
+    for (int fixed : {exit, entry, extra})
+      if (fixed >= 0) straight(i + 1, fixed);
   }
-  if (has_exit) p.at(0, k + 1) = p.at(k + 1, 0) = 0.0;  // unused: exit is the fixed end
-  const atsp::AtspSolution s = has_exit       ? solver.solve_path(p, 0, k + 1)
+  if (has_entry) {
+    for (int a : {0, exit, entry, extra})
+      for (int b : {0, exit, entry, extra})
+        if (a >= 0 && b > a) straight(a, b);
+    tie(p, exit, entry, gate);
+  } else if (has_exit) {
+    p.at(0, exit) = p.at(exit, 0) = 0.0;  // unused: exit is the fixed end
+    if (has_extra) p.at(exit, extra) = p.at(extra, exit) = kNever;  // the exit stays the end
+  }
+  if (has_extra) tie(p, 0, extra, extra_dummy);
+  const atsp::AtspSolution s = has_entry      ? solver.solve_tour(p)
+                               : has_exit     ? solver.solve_path(p, 0, exit)
                                : costs.closed ? solver.solve_tour(p)
                                               : solver.solve_path(p, 0);
   LocalTour tour;
   tour.length_m = s.cost;
   for (int node : s.order) {
     if (node == extra) tour.extra_before = static_cast<int>(tour.viewpoints.size());
+    if ((node == exit || node == entry) && tour.boundary_before < 0) {
+      tour.boundary_before = static_cast<int>(tour.viewpoints.size());
+      tour.exit_first = node == exit;
+    }
     if (node >= 1 && node <= k) tour.viewpoints.push_back(chosen[node - 1]);
   }
   return tour;

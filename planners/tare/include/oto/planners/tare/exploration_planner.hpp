@@ -109,6 +109,9 @@ class ExplorationPlanner : public Planner {
     std::optional<perception::DistanceField> field;  // from start_cell
     LocalViewpoints local;
     std::optional<size_t> global_goal;  // the global tour's next subspace
+    // Lookahead mode: the global tour is a loop back to the robot (TARE's);
+    // its last subspace, where the loop comes back into the horizon.
+    std::optional<size_t> global_entry;
     std::optional<LocalTour> tour;
   };
   bool run_cycle(const Pose2_5& robot, Cycle& c, CycleReport& report);
@@ -129,6 +132,8 @@ class ExplorationPlanner : public Planner {
   void set_lookahead(const Cycle& c, const LookaheadPath* forward, const LookaheadPath* backward,
                      CycleReport& report);
   LookaheadPath lookahead_path(const std::vector<Eigen::Vector3d>& points_W) const;
+  // Stops of the local tour other than its viewpoints (>= 0).
+  static constexpr int kPrevious = -1, kExit = -2, kEntry = -3;
   LookaheadPath path_along(const Cycle& c, const std::vector<int>& stops);
   Eigen::Vector2d heading_of_motion(const Cycle& c) const;  // the heading, reversed while backing up
 

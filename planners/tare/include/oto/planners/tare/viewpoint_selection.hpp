@@ -4,6 +4,7 @@
 // ATSP solver from the robot (optionally ending at an exit point toward the
 // global goal), and the shortest tour is kept.
 
+#include <Eigen/Core>
 #include <functional>
 #include <optional>
 #include <random>
@@ -39,20 +40,31 @@ struct LocalTour {
   // Where the extra stop sits: before viewpoints[extra_before] (== size: after
   // the last); -1 without one.
   int extra_before = -1;
+  // A loop with an exit and an entry: where the tour leaves the horizon and
+  // comes back, before viewpoints[boundary_before]; exit_first says which of
+  // the two comes first. -1 without them.
+  int boundary_before = -1;
+  bool exit_first = true;
 };
 
 // Costs of the ATSP over the chosen viewpoints (indices into the viewpoint list).
 struct TourCosts {
   std::function<double(int, int)> between;  // path distance between two viewpoints
-  std::function<double(int)> to_exit;       // to the exit point; empty: open tour
   std::function<double(int)> from_robot;    // first leg; empty: Viewpoint::path_distance_m
-  // Without an exit: a loop back to the robot (TARE's local tour) instead of
-  // an open tour whose return is free.
+  Eigen::Vector3d robot_W = Eigen::Vector3d::Zero();
+  // Where the tour leaves for the global goal (straight-line legs); none:
+  // the tour ends anywhere, or loops back to the robot if closed.
+  std::optional<Eigen::Vector3d> exit_W;
+  // Closed tours only: where the global loop comes back into the horizon
+  // (TARE's local path runs between the two, which a dummy node ties
+  // together), so the tour is robot -> ... -> exit, entry -> ... -> robot.
+  std::optional<Eigen::Vector3d> entry_W;
+  // Without an exit (or with an entry): a loop back to the robot (TARE's
+  // local tour) instead of an open tour whose return is free.
   bool closed = false;
   // An extra stop every tour passes right before or after the robot (TARE:
-  // its previous lookahead point), if extra_to is set: its cost to (and
-  // from) each viewpoint.
-  std::function<double(int)> extra_to;
+  // its previous lookahead point), priced in straight lines.
+  std::optional<Eigen::Vector3d> extra_W;
 };
 
 std::optional<LocalTour> select_local_tour(const LocalViewpoints& local, const SelectionConfig& config,
