@@ -149,6 +149,7 @@ OccupancyMap::OccupancyMap(const Config& config)
   cells_.assign(grid_.size(), static_cast<uint8_t>(CellState::kUnknown));
   hit_.assign(grid_.size(), 0);
   hit_offset_.assign(grid_.size(), {128, 128, 128});
+  hit_extent_.assign(grid_.size(), {255, 0, 255, 0});
   log_odds_.assign(grid_.size(), kNoNode);
   scratch_ = std::make_unique<InsertScratch>();
   scratch_->stamp.assign(grid_.size(), 0);
@@ -158,6 +159,17 @@ Eigen::Vector3d OccupancyMap::surface_W(size_t index) const {
   const auto& o = hit_offset_[index];
   const Eigen::Vector3d frac(o[0] / 255.0 - 0.5, o[1] / 255.0 - 0.5, o[2] / 255.0 - 0.5);
   return center_W(index) + frac * config_.resolution_m;
+}
+
+Eigen::AlignedBox2d OccupancyMap::hits_extent_W(size_t index) const {
+  const auto& e = hit_extent_[index];
+  if (e[0] > e[1]) {
+    const Eigen::Vector2d p = surface_W(index).head<2>();
+    return Eigen::AlignedBox2d(p, p);
+  }
+  const Eigen::Vector2d low = center_W(index).head<2>() - 0.5 * config_.resolution_m * Eigen::Vector2d::Ones();
+  const double unit = config_.resolution_m / 255.0;
+  return Eigen::AlignedBox2d(low + unit * Eigen::Vector2d(e[0], e[2]), low + unit * Eigen::Vector2d(e[1], e[3]));
 }
 
 OccupancyMap::~OccupancyMap() = default;
@@ -217,13 +229,22 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
     cell = static_cast<uint8_t>(now);
     changed_.push_back(idx);
   };
+  extent_changed_.clear();
   for (const auto& p_W : scan.points_W) {
     const auto idx = index_W(p_W.cast<double>());
-    if (!idx || hit_[*idx]) continue;
-    hit_[*idx] = 1;
+    if (!idx) continue;
     const Eigen::Vector3d frac = (p_W.cast<double>() - center_W(*idx)) / config_.resolution_m;
-    for (int a = 0; a < 3; ++a)
-      hit_offset_[*idx][a] = static_cast<uint8_t>(std::lround(std::clamp(frac[a] + 0.5, 0.0, 1.0) * 255.0));
+    const auto unit = [&](int a) { return static_cast<uint8_t>(std::lround(std::clamp(frac[a] + 0.5, 0.0, 1.0) * 255.0)); };
+    auto& e = hit_extent_[*idx];
+    const uint8_t ux = unit(0), uy = unit(1);
+    if (ux < e[0] || ux > e[1] || uy < e[2] || uy > e[3]) {
+      // Reported only for cells that stay occupied (a new one is a state change).
+      if (cells_[*idx] == kOccupied && e[0] <= e[1]) extent_changed_.push_back(*idx);
+      e = {std::min(e[0], ux), std::max(e[1], ux), std::min(e[2], uy), std::max(e[3], uy)};
+    }
+    if (hit_[*idx]) continue;
+    hit_[*idx] = 1;
+    for (int a = 0; a < 3; ++a) hit_offset_[*idx][a] = unit(a);
     if (cells_[*idx] == static_cast<uint8_t>(CellState::kOccupied)) surface_changed_.push_back(*idx);
     set(*idx, CellState::kOccupied);
   }

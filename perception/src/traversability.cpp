@@ -17,6 +17,10 @@ void TraversabilityMap::Config::validate() const {
     throw std::invalid_argument("proximity_cost: must be in [0, 100]");
   if (max_step_cells < 0 || max_step_cells > 3) throw std::invalid_argument("max_step_cells: must be in [0, 3]");
   if (!(floor_fill_m >= 0.0 && floor_fill_m <= 10.0)) throw std::invalid_argument("floor_fill_m: must be in [0, 10]");
+  // Points a shifted body could touch must lie in the columns a map change
+  // invalidates (within the comfort clearance of the centre).
+  if (!(subcell_search_m >= 0.0 && subcell_search_m <= comfort_margin_m - safety_margin_m))
+    throw std::invalid_argument("subcell_search_m: must be in [0, comfort_margin_m - safety_margin_m]");
 }
 
 TraversabilityMap::TraversabilityMap(const OccupancyMap& map, const Config& config)
@@ -60,6 +64,8 @@ void TraversabilityMap::invalidate() {
 void TraversabilityMap::note_last_insert() {
   noted_changes_.insert(noted_changes_.end(), map_.last_changes().begin(), map_.last_changes().end());
   noted_changes_.insert(noted_changes_.end(), map_.surface_changes().begin(), map_.surface_changes().end());
+  if (config_.subcell_search_m > 0.0)
+    noted_changes_.insert(noted_changes_.end(), map_.extent_changes().begin(), map_.extent_changes().end());
 }
 
 void TraversabilityMap::refresh() {
@@ -171,6 +177,7 @@ double TraversabilityMap::clearance_m(size_t cell) const {
 bool TraversabilityMap::supported(size_t cell) const {
   // The footprint must stand on floor all round, not on the top of a wall:
   // every 8-neighbour has floor at the same height or a step up or down
+  // (or, if support_under_obstacles, ground under an obstacle level with it)
   // (the nearest to the cell's height counts). And the floor round it spans
   // at most one step: a stray hit at a box's corner, one cell up, is floor
   // between the ground and the box top, a step below and above it, and
@@ -189,6 +196,12 @@ bool TraversabilityMap::supported(size_t cell) const {
             is_floor(g.index_of_local(l.x() + dx, l.y() + dy, l.z() + dz)))
           found = dz;
       }
+      // The ground a wall or a box stands on: level with the cell, under an
+      // obstacle (which the clearance test judges).
+      if (!found && config_.support_under_obstacles &&
+          map_.state_local(l.x() + dx, l.y() + dy, l.z()) == CellState::kOccupied &&
+          map_.state_local(l.x() + dx, l.y() + dy, l.z() + 1) == CellState::kOccupied)
+        found = 0;
       if (!found) return false;
       lowest = std::min(lowest, *found);
       highest = std::max(highest, *found);
@@ -199,9 +212,17 @@ bool TraversabilityMap::supported(size_t cell) const {
 double TraversabilityMap::compute_clearance(size_t cell) const {
   if (!is_floor(cell)) return 0.0;
   const auto l = map_.grid().local(cell);
+  const Eigen::Vector2d centre = map_.center_W(cell).head<2>();
+  const double clearance = config_.subcell_search_m > 0.0 ? searched_clearance(l.x(), l.y(), l.z(), centre)
+                                                         : centre_clearance(l.x(), l.y(), l.z(), centre);
+  if (clearance <= 0.0) return 0.0;
+  if (config_.require_support && !supported(cell)) return 0.0;
+  return std::max(clearance, 0.01);  // traversable cells never read as 0
+}
+
+double TraversabilityMap::centre_clearance(int64_t x0, int64_t y0, int64_t z0, const Eigen::Vector2d& centre) const {
   // Occupied cells up to one step above the floor are ground (a ramp rising
   // into the next layer, a kerb); above that they are obstacles.
-  const Eigen::Vector2d centre = map_.center_W(cell).head<2>();
   const auto& g = map_.grid();
   double nearest = comfort_m_;
   const double half_diag = 0.5 * std::sqrt(2.0) * map_.resolution_m();
@@ -209,15 +230,43 @@ double TraversabilityMap::compute_clearance(size_t cell) const {
   for (const auto& d : disk_) {
     if (d[2] * 1e-3 - half_diag >= nearest) break;
     for (int dz = 1 + config_.max_step_cells; dz <= body_cells_; ++dz) {
-      const int64_t x = l.x() + d[0], y = l.y() + d[1], z = l.z() + dz;
+      const int64_t x = x0 + d[0], y = y0 + d[1], z = z0 + dz;
       if (map_.state_local(x, y, z) != CellState::kOccupied) continue;
       const double dist = (map_.surface_W(g.index_of_local(x, y, z)).head<2>() - centre).norm();
       if (dist < clearance_m_) return 0.0;
       nearest = std::min(nearest, dist);
     }
   }
-  if (config_.require_support && !supported(cell)) return 0.0;
-  return std::max(nearest, 0.01);  // traversable cells never read as 0
+  return nearest;
+}
+
+double TraversabilityMap::searched_clearance(int64_t x0, int64_t y0, int64_t z0, const Eigen::Vector2d& centre) const {
+  // Every obstacle within the comfort clearance of the centre (disk_), as
+  // the extent of its cell's returns.
+  const auto& g = map_.grid();
+  std::vector<Eigen::AlignedBox2d> obstacles;
+  for (const auto& d : disk_)
+    for (int dz = 1 + config_.max_step_cells; dz <= body_cells_; ++dz) {
+      const int64_t x = x0 + d[0], y = y0 + d[1], z = z0 + dz;
+      if (map_.state_local(x, y, z) == CellState::kOccupied)
+        obstacles.push_back(map_.hits_extent_W(g.index_of_local(x, y, z)));
+    }
+  const auto clearance_at = [&](const Eigen::Vector2d& p) {
+    double nearest = comfort_m_;
+    for (const Eigen::AlignedBox2d& box : obstacles) nearest = std::min(nearest, std::sqrt(box.squaredExteriorDistance(p)));
+    return nearest;
+  };
+  const double at_centre = clearance_at(centre);
+  if (at_centre >= clearance_m_) return at_centre;
+  constexpr double kStep_m = 0.05;
+  const int n = static_cast<int>(std::floor(config_.subcell_search_m / kStep_m + 1e-9));
+  double best = 0.0;
+  for (int iy = -n; iy <= n; ++iy)
+    for (int ix = -n; ix <= n; ++ix) {
+      const Eigen::Vector2d offset = kStep_m * Eigen::Vector2d(ix, iy);
+      if (offset.norm() <= config_.subcell_search_m + 1e-9) best = std::max(best, clearance_at(centre + offset));
+    }
+  return best >= clearance_m_ ? best : 0.0;
 }
 
 bool TraversabilityMap::on_ground_of_size(size_t cell, size_t min_cells) const {

@@ -198,6 +198,43 @@ TEST(Traversability, NoStairsOntoACrateThroughAStepTooHigh) {
   EXPECT_EQ(reached, 0u);
 }
 
+// A room split by a 0.2 m wall at x = 5 with one door, scanned from both
+// sides and from the doorway; whether the two halves connect.
+bool door_connects(double door_y0, double width_m, const TraversabilityMap::Config& config) {
+  testing::AnalyticWorld w;
+  w.add_room(0, 0, 10, 6, 3.0);
+  w.boxes.emplace_back(Eigen::Vector3d(4.9, 0, 0), Eigen::Vector3d(5.1, door_y0, 3.0));
+  w.boxes.emplace_back(Eigen::Vector3d(4.9, door_y0 + width_m, 0), Eigen::Vector3d(5.1, 6, 3.0));
+  OccupancyMap map(room_map_config());
+  const double door_mid = door_y0 + 0.5 * width_m;
+  for (double x : {1.5, 3.0, 4.3, 5.7, 7.0, 8.5})
+    for (double y : {1.0, door_mid, 5.0}) map.insert(testing::lidar_scan(w, {x, y, 0.75}));
+  map.insert(testing::lidar_scan(w, {5.0, door_mid, 0.75}));
+  const TraversabilityMap trav(map, config);
+  const auto a = trav.floor_near({2.0, 3.0, 0.3}, 1.0, 0.0);
+  const auto b = trav.floor_near({8.0, 3.0, 0.3}, 1.0, 0.0);
+  if (!a || !b) ADD_FAILURE() << "no floor in the room's halves";
+  return a && b && astar(trav, *a, *b).has_value();
+}
+
+TEST(Traversability, ADoorTheBodyFitsThroughIsPassableWhereverTheGridFalls) {
+  // A 0.76 m door holds the 0.6 m body with 8 cm each side. With a 5 cm hard
+  // margin, the clearance searched within each cell (the nearest cell centre
+  // of the 0.3 m grid can lie 0.15 m off the door's middle), obstacles as the
+  // extents of their returns and the jambs counted as support, it is open
+  // wherever the grid falls; a 0.6 m gap (the body, no margin) never is. The
+  // defaults (15 cm margin, centres only) close the 0.76 m door.
+  TraversabilityMap::Config doors;
+  doors.safety_margin_m = 0.05;
+  doors.subcell_search_m = 0.15;
+  doors.support_under_obstacles = true;
+  for (double y0 = 2.50; y0 < 2.80; y0 += 0.05) {
+    EXPECT_TRUE(door_connects(y0, 0.76, doors)) << "0.76 m door from y = " << y0;
+    EXPECT_FALSE(door_connects(y0, 0.60, doors)) << "0.60 m door from y = " << y0;
+    EXPECT_FALSE(door_connects(y0, 0.76, TraversabilityMap::Config{})) << "defaults, 0.76 m door from y = " << y0;
+  }
+}
+
 // Invalidating only what the changed cells can reach must give the answers
 // of a map that forgets everything: drive up the ramp scan by scan, query
 // every cell after each (so stale answers would be cached), and compare each
@@ -258,11 +295,25 @@ TEST(Traversability, IncrementalInvalidationMatchesAFreshMap) {
   TwoDecks w;
   w.world.boxes.emplace_back(Eigen::Vector3d(5, 0, 1.08), Eigen::Vector3d(6, 1.5, 1.3));
   w.world.boxes.emplace_back(Eigen::Vector3d(2, 4.5, 0), Eigen::Vector3d(3, 6, 0.2));
-  // {require_support, scans per refresh}: planners refresh once per cycle.
-  for (const auto& [support, scans_per_refresh] : {std::pair{true, 1}, {false, 1}, {true, 3}}) {
+  // {require_support, scans per refresh, searched doors}: planners refresh
+  // once per cycle; the last case searches the clearance within each cell
+  // (obstacles as their returns' extents) and counts ground under obstacles
+  // as support.
+  struct Case {
+    bool support;
+    int scans_per_refresh;
+    bool doors;
+  };
+  for (const auto& [support, scans_per_refresh, doors] :
+       {Case{true, 1, false}, Case{false, 1, false}, Case{true, 3, false}, Case{true, 1, true}}) {
     OccupancyMap map(map_config());
     TraversabilityMap::Config tc;
     tc.require_support = support;
+    if (doors) {
+      tc.safety_margin_m = 0.05;
+      tc.subcell_search_m = 0.15;
+      tc.support_under_obstacles = true;
+    }
     TraversabilityMap incremental(map, tc);
     size_t traversable = 0;
     for (int k = 0; k <= 51; ++k) {
@@ -280,7 +331,7 @@ TEST(Traversability, IncrementalInvalidationMatchesAFreshMap) {
         traversable += fresh.is_traversable(c);
       }
       ASSERT_EQ(mismatches, 0u) << "after the scan at x = " << x << ", support " << support << ", "
-                                << scans_per_refresh << " scans per refresh";
+                                << scans_per_refresh << " scans per refresh, doors " << doors;
     }
     EXPECT_GT(traversable, 10000u);  // the comparison covered real floor
   }

@@ -153,8 +153,11 @@ void ExplorationPlanner::set_lookahead(const Cycle& c, const LookaheadPath* forw
   // In sight: the straight line runs over traversable floor (TARE asks its
   // collision grid whether the point is in the current frame's line of
   // sight; a clearance beyond the body's would cut every line short where
-  // the robot stands close to a wall).
-  in.in_sight = [&](const Eigen::Vector3d& p) { return straight_traversable(trav_, c.base_W, p); };
+  // the robot stands close to a wall). The line starts where the robot's
+  // paths do: the local planner may have taken the robot nearer a wall than
+  // the planner's clearance, and a line from there would see nothing.
+  const Eigen::Vector3d from_W = trav_.base_W(c.start_cell);
+  in.in_sight = [&trav = trav_, from_W](const Eigen::Vector3d& p) { return straight_traversable(trav, from_W, p); };
   const Eigen::AlignedBox3d& h = c.local.horizon_W;
   in.in_horizon = [&](const Eigen::Vector3d& p) { return h.contains(p); };
   if (const auto r = lookahead_.choose(in)) {

@@ -74,6 +74,9 @@ class OccupancyMap {
   // everything a query of the dense grid can see change.
   const std::vector<size_t>& last_changes() const { return changed_; }
   const std::vector<size_t>& surface_changes() const { return surface_changed_; }
+  // The cells whose hits' extent (hits_extent_W) the last insert grew while
+  // they were occupied before and after.
+  const std::vector<size_t>& extent_changes() const { return extent_changed_; }
   // The part of last_changes() that became or stopped being occupied (the
   // rest went between unknown and free).
   const std::vector<size_t>& occupancy_changes() const { return occupancy_changed_; }
@@ -120,6 +123,10 @@ class OccupancyMap {
   // never hit): surfaces are known far better than the cell size, which
   // matters for clearance in doorways as wide as four cells.
   Eigen::Vector3d surface_W(size_t index) const;
+  // The horizontal bounding box of every return that landed in the cell
+  // (to 1/255 of the cell), or the point surface_W if none did: a wall's
+  // face where the first return alone may lie anywhere along the cell.
+  Eigen::AlignedBox2d hits_extent_W(size_t index) const;
   size_t num_known_cells() const { return known_; }
   // The fused log-odds as an OctoMap OcTree (pruned, as OctoMap's own
   // insertion leaves it).
@@ -139,6 +146,8 @@ class OccupancyMap {
   std::vector<uint8_t> cells_;  // CellState per grid cell
   std::vector<uint8_t> hit_;    // 1 once a return landed in the cell
   std::vector<std::array<uint8_t, 3>> hit_offset_;  // first return within the cell, 1/255ths
+  std::vector<std::array<uint8_t, 4>> hit_extent_;  // x min, x max, y min, y max of the returns, 1/255ths
+  std::vector<size_t> extent_changed_;
   std::vector<size_t> changed_;
   std::vector<size_t> surface_changed_;
   std::vector<size_t> occupancy_changed_, pending_occupancy_;

@@ -42,6 +42,21 @@ class TraversabilityMap {
     // edges). Off only for escaping a pocket: a gap the body fits through with
     // less than a cell to spare each side has walls in the neighbour cells.
     bool require_support = true;
+    // A neighbour whose cell level with the floor is occupied and has an
+    // obstacle on it counts as support: the jamb of a door narrower than
+    // three cells stands in the door cells' neighbours. Off: those
+    // neighbours have no floor, and the door is closed to the planner.
+    bool support_under_obstacles = false;
+    // A cell whose centre lies closer to an obstacle than the hard clearance
+    // is still traversable if a point within this distance of its centre
+    // (a 5 cm lattice) keeps the clearance: a 0.75 m door holds the 0.6 m
+    // body with 7.5 cm each side, but the nearest cell centre of a 0.3 m grid
+    // can lie 0.15 m off the door's middle. Obstacles are then the extents
+    // of their cells' returns, not the first return (which may lie anywhere
+    // along a jamb's cell). 0: centres and first returns only. The path runs
+    // through cell centres, so this needs navigation that finds its own way
+    // (the local planner), not a follower of the path.
+    double subcell_search_m = 0.0;
     // The keys a config file sets (see oto/sim/yaml_fields.hpp).
     static void fields(auto& v, auto& c) {
       v("safety_margin_m", c.safety_margin_m);
@@ -49,6 +64,8 @@ class TraversabilityMap {
       v("proximity_cost", c.proximity_cost);
       v("max_step_cells", c.max_step_cells);
       v("floor_fill_m", c.floor_fill_m);
+      v("subcell_search_m", c.subcell_search_m);
+      v("support_under_obstacles", c.support_under_obstacles);
     }
     void validate() const;
   };
@@ -111,6 +128,12 @@ class TraversabilityMap {
 
  private:
   double compute_clearance(size_t cell) const;  // 0 if not traversable
+  // The clearance of the centre (capped at the comfort clearance), 0 below the hard one.
+  double centre_clearance(int64_t x, int64_t y, int64_t z, const Eigen::Vector2d& centre) const;
+  // With subcell_search_m: the clearance of the centre from the extents of
+  // the obstacle cells' returns, else the best of a point within
+  // subcell_search_m of it; 0 if none keeps the hard clearance.
+  double searched_clearance(int64_t x, int64_t y, int64_t z, const Eigen::Vector2d& centre) const;
   bool supported(size_t cell) const;
   bool compute_floor(size_t cell) const;
   uint8_t cached(size_t cell) const {
