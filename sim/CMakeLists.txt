@@ -46,6 +46,8 @@ target_link_libraries(oto_sim PUBLIC oto_sim_truth oto_nav oto_json PRIVATE yaml
 # Deterministic world generator (worlds/README.md).
 add_library(oto_worldgen_lib
   worldgen/src/world_builder.cpp
+  worldgen/src/world_prisms.cpp
+  worldgen/src/route_ground.cpp
   worldgen/src/worldgen_layouts.cpp
   worldgen/src/worldgen_maze.cpp
   worldgen/src/worldgen_indoor.cpp

@@ -81,6 +81,9 @@ target_link_libraries(test_render PRIVATE oto_render PNG::PNG GTest::gtest_main 
 gtest_discover_tests(test_render DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 oto_test(test_worlds sim/test_worlds.cpp)
 add_test(NAME cli_worldgen COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/worldgen.sh ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+# The generators' geometry primitives and route checks.
+oto_test(test_world_builder sim/test_world_builder.cpp)
+target_link_libraries(test_world_builder PRIVATE oto_worldgen_lib)
 include(${CMAKE_CURRENT_SOURCE_DIR}/planner/tsp.cmake)
 
 # Where simulator and planner meet (as in the apps): planner parameters from

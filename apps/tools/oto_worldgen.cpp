@@ -3,7 +3,8 @@
 //   oto_worldgen --world maze|indoor|garage|mini|all --seed N --out DIR
 //
 // The same seed gives byte-identical files. Each world is validated (route
-// clearance, start clearance) before anything is written.
+// clearance, ground under the route, start clearance) before anything is
+// written.
 
 #include <algorithm>
 #include <cstdio>

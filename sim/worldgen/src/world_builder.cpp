@@ -103,11 +103,34 @@ double piece_clearance_m(const std::vector<Solid>& solids, const Vector2d& a, co
   double best = std::numeric_limits<double>::infinity();
   for (const Solid& s : solids) {
     if (s.bottom_z_m >= ground_hi + config.band_high_m) continue;
+    if (s.prism()) {  // flat top: all of the polygon or nothing reaches into the band
+      if (s.max_z_m() > ground_lo + config.band_low_m)
+        best = std::min(best, segment_polygon_distance(a, b, s.polygon_W));
+      continue;
+    }
     const AlignedBox2d part = footprint_above(s, ground_lo + config.band_low_m);
     if (part.isEmpty()) continue;
     best = std::min(best, segment_rect_distance(a, b, part));
   }
   return best;
+}
+
+// Prism over a counter-clockwise n-gon: bottom and top fans, a quad per side.
+TriangleMesh prism_mesh(const Solid& s) {
+  const auto n = static_cast<uint32_t>(s.polygon_W.size());
+  TriangleMesh mesh;
+  for (double z : {s.bottom_z_m, s.max_z_m()})
+    for (const Vector2d& p : s.polygon_W) mesh.vertices_W.push_back(Vector3d(p.x(), p.y(), z).cast<float>());
+  for (uint32_t i = 1; i + 1 < n; ++i) {
+    mesh.triangles.push_back({0, i + 1, i});          // bottom, seen from below
+    mesh.triangles.push_back({n, n + i, n + i + 1});  // top, seen from above
+  }
+  for (uint32_t i = 0; i < n; ++i) {
+    const uint32_t j = (i + 1) % n;  // outward is to the right of edge i -> j
+    mesh.triangles.push_back({i, j, n + j});
+    mesh.triangles.push_back({i, n + j, n + i});
+  }
+  return mesh;
 }
 
 }  // namespace
@@ -132,6 +155,7 @@ Solid make_sloped(const AlignedBox2d& footprint_W, double bottom_z_m, double top
 }
 
 TriangleMesh solid_mesh(const Solid& s) {
+  if (s.prism()) return prism_mesh(s);
   // Corner c has bit 0 = x max side, bit 1 = y max side, bit 2 = top.
   std::array<Eigen::Vector3f, 8> corners;
   for (int c = 0; c < 8; ++c) {
@@ -262,18 +286,28 @@ double segment_clearance_m(const std::vector<Solid>& solids, const Vector3d& a_W
 
 void check_route_clearance(const std::vector<Solid>& solids,
                            const std::vector<Eigen::Vector3d>& route_W, const std::string& label,
-                           const ClearanceConfig& config) {
+                           const ClearanceConfig& config,
+                           const std::vector<ClearanceException>& exceptions) {
   if (route_W.size() < 2) throw std::runtime_error(label + ": route has fewer than 2 waypoints");
+  auto required = [&](const Vector3d& a, const Vector3d& b) {
+    constexpr double kSame_m = 1e-3;
+    for (const ClearanceException& e : exceptions) {
+      if (((a - e.a_W).norm() < kSame_m && (b - e.b_W).norm() < kSame_m) ||
+          ((a - e.b_W).norm() < kSame_m && (b - e.a_W).norm() < kSame_m))
+        return e.min_clearance_m;
+    }
+    return config.min_clearance_m;
+  };
   for (size_t i = 0; i + 1 < route_W.size(); ++i) {
     const double clearance = segment_clearance_m(solids, route_W[i], route_W[i + 1], config);
-    if (clearance < config.min_clearance_m) {
+    const double need = required(route_W[i], route_W[i + 1]);
+    if (clearance < need) {
       char msg[256];
       std::snprintf(msg, sizeof(msg),
                     "%s: segment %zu (%.2f,%.2f,%.2f)->(%.2f,%.2f,%.2f) has clearance %.3f m < "
                     "%.2f m",
                     label.c_str(), i, route_W[i].x(), route_W[i].y(), route_W[i].z(),
-                    route_W[i + 1].x(), route_W[i + 1].y(), route_W[i + 1].z(), clearance,
-                    config.min_clearance_m);
+                    route_W[i + 1].x(), route_W[i + 1].y(), route_W[i + 1].z(), clearance, need);
       throw std::runtime_error(msg);
     }
   }

@@ -41,7 +41,8 @@ void check_route(const GeneratedWorld& world, const std::vector<Eigen::Vector3d>
       throw std::runtime_error(msg);
     }
   }
-  check_route_clearance(world.builder.solids(), route, label, config);
+  check_route_clearance(world.builder.solids(), route, label, config, world.clearance_exceptions);
+  check_route_ground(world.builder.solids(), route, label);
 }
 
 }  // namespace

@@ -30,6 +30,8 @@ struct GeneratedWorld {
   std::vector<Eigen::Vector3d> route_W;  // starts at start_W
   std::vector<NamedRoute> extra_routes;
   std::vector<WorldRegion> regions;
+  // Route segments through doors too narrow for the standard clearance.
+  std::vector<ClearanceException> clearance_exceptions;
 };
 
 // Maze after the OTO paper's scene 1: a cell maze with walls of varying
@@ -101,8 +103,9 @@ const std::vector<std::string>& world_names();
 GeneratedWorld generate_world(const std::string& name, uint64_t seed);
 
 // Checks what the generators promise: every route starts at the start, stays
-// inside the bounds and keeps clearance from obstacles; the start is free by
-// start_clearance_m. Throws std::runtime_error describing the first violation.
+// inside the bounds, keeps clearance from obstacles (or a door crossing's own
+// clearance) and never passes over a floor hole or a drop-off edge; the
+// start is free by start_clearance_m. Throws std::runtime_error describing the first violation.
 void validate_world(const GeneratedWorld& world, const ClearanceConfig& config = {},
                     double start_clearance_m = 0.8);
 
