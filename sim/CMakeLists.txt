@@ -53,6 +53,8 @@ add_library(oto_worldgen_lib
   worldgen/src/worldgen_indoor.cpp
   worldgen/src/worldgen_garage.cpp
   worldgen/src/worldgen_mini.cpp
+  worldgen/src/worldgen_rough.cpp
+  worldgen/src/worldgen_rough_features.cpp
 )
 target_include_directories(oto_worldgen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/worldgen/include)
 target_link_libraries(oto_worldgen_lib PUBLIC oto_sim_world PRIVATE oto_warnings)

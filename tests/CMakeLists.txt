@@ -84,6 +84,9 @@ add_test(NAME cli_worldgen COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/worldgen.sh $
 # The generators' geometry primitives and route checks.
 oto_test(test_world_builder sim/test_world_builder.cpp)
 target_link_libraries(test_world_builder PRIVATE oto_worldgen_lib)
+# The rough world: features, doors, route and ground truth.
+oto_test(test_rough_world sim/test_rough_world.cpp)
+target_link_libraries(test_rough_world PRIVATE oto_worldgen_lib)
 include(${CMAKE_CURRENT_SOURCE_DIR}/planner/tsp.cmake)
 
 # Where simulator and planner meet (as in the apps): planner parameters from

@@ -1,6 +1,6 @@
 // oto_worldgen: writes the benchmark worlds (mesh, world YAML, scripted route).
 //
-//   oto_worldgen --world maze|indoor|garage|mini|all --seed N --out DIR
+//   oto_worldgen --world maze|indoor|garage|mini|rough|all --seed N --out DIR
 //
 // The same seed gives byte-identical files. Each world is validated (route
 // clearance, ground under the route, start clearance) before anything is

@@ -1,4 +1,4 @@
-// Dispatch and validation shared by the four world layouts.
+// Dispatch and validation shared by the world layouts.
 
 #include <cstdio>
 #include <stdexcept>
@@ -8,7 +8,7 @@
 namespace oto::sim {
 
 const std::vector<std::string>& world_names() {
-  static const std::vector<std::string> names{"maze", "indoor", "garage", "mini"};
+  static const std::vector<std::string> names{"maze", "indoor", "garage", "mini", "rough"};
   return names;
 }
 
@@ -17,8 +17,9 @@ GeneratedWorld generate_world(const std::string& name, uint64_t seed) {
   if (name == "indoor") return generate_indoor(seed);
   if (name == "garage") return generate_garage(seed);
   if (name == "mini") return generate_mini(seed);
+  if (name == "rough") return generate_rough(seed);
   throw std::invalid_argument("unknown world '" + name +
-                              "' (expected maze|indoor|garage|mini|all)");
+                              "' (expected maze|indoor|garage|mini|rough|all)");
 }
 
 double route_length_m(const std::vector<Eigen::Vector3d>& route_W) {
