@@ -37,7 +37,8 @@ INSTANTIATE_TEST_SUITE_P(Committed, Worlds,
                          ::testing::Values(Expected{"mini", 30, 20, 3, 1.0f},
                                            Expected{"maze", 90, 60, 3, 2.0f},
                                            Expected{"indoor", 130, 100, 4, 2.0f},
-                                           Expected{"garage", 100, 100, 15, 5.0f}),
+                                           Expected{"garage", 100, 100, 15, 5.0f},
+                                           Expected{"rough", 40, 30, 3.9f, 0.5f}),
                          [](const auto& param_info) { return std::string(param_info.param.name); });
 
 TEST(Garage, EveryDeckIsReachableOverTheRamps) {
