@@ -46,11 +46,15 @@ target_link_libraries(oto_sim PUBLIC oto_sim_truth oto_nav oto_json PRIVATE yaml
 # Deterministic world generator (worlds/README.md).
 add_library(oto_worldgen_lib
   worldgen/src/world_builder.cpp
+  worldgen/src/world_prisms.cpp
+  worldgen/src/route_ground.cpp
   worldgen/src/worldgen_layouts.cpp
   worldgen/src/worldgen_maze.cpp
   worldgen/src/worldgen_indoor.cpp
   worldgen/src/worldgen_garage.cpp
   worldgen/src/worldgen_mini.cpp
+  worldgen/src/worldgen_rough.cpp
+  worldgen/src/worldgen_rough_features.cpp
 )
 target_include_directories(oto_worldgen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/worldgen/include)
 target_link_libraries(oto_worldgen_lib PUBLIC oto_sim_world PRIVATE oto_warnings)
