@@ -12,12 +12,17 @@ void MotionWatch::Config::validate() const {
   require_config(no_progress_s > 0, "no_progress_s", "must be > 0");
   require_config(progress_m > 0, "progress_m", "must be > 0");
   require_config(max_points >= 1, "max_points", "must be >= 1");
+  require_config(memory_s > 0, "memory_s", "must be > 0");
 }
 
 MotionWatch::MotionWatch(const Config& config) : config_(config) { config_.validate(); }
 
 bool MotionWatch::observe(const Odometry& odom, double t_s, bool has_goal) {
   const Eigen::Vector3d& base = odom.pose.position_W;
+  while (!stamps_s_.empty() && t_s - stamps_s_.front() >= config_.memory_s) {
+    stamps_s_.pop_front();
+    points_.pop_front();
+  }
   if (!has_goal) {
     restart_progress(t_s);
   } else {
@@ -43,6 +48,7 @@ bool MotionWatch::observe(const Odometry& odom, double t_s, bool has_goal) {
   const Eigen::Vector2d ahead(std::cos(odom.pose.yaw_rad), std::sin(odom.pose.yaw_rad));
   const Eigen::Vector2d side(-ahead.y(), ahead.x());
   refusals_.push_back(base);
+  bool added = false;
   for (double s : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
     const Eigen::Vector2d q = base.head<2>() + dir * config_.front_offset_m * ahead + s * config_.half_width_m * side;
     bool known = false;
@@ -52,9 +58,14 @@ bool MotionWatch::observe(const Odometry& odom, double t_s, bool has_goal) {
     points_.push_back({Eigen::Vector3f(static_cast<float>(q.x()), static_cast<float>(q.y()),
                                        static_cast<float>(base.z() + config_.point_height_m)),
                        static_cast<float>(config_.point_height_m)});
-    if (static_cast<int>(points_.size()) > config_.max_points) points_.pop_front();
+    stamps_s_.push_back(t_s);
+    added = true;
+    if (static_cast<int>(points_.size()) > config_.max_points) {
+      points_.pop_front();
+      stamps_s_.pop_front();
+    }
   }
-  return true;
+  return added;
 }
 
 std::vector<Eigen::Vector3d> MotionWatch::take_refusals() {

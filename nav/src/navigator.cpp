@@ -79,8 +79,16 @@ class LocalNavigator : public Navigator {
 
   VelocityCommand step(const Odometry& odom, double t_s, double dt_s) override {
     arrived_ = false;
-    // A refused step: the place ahead is remembered and a motion re-chosen now.
-    if (watch_.observe(odom, t_s, has_goal())) replan(odom);
+    // A refused step: the place ahead is remembered and a motion re-chosen
+    // now. A motion the safety check stopped counts as refused too: the
+    // local planner accepted a path the check will not drive, and would
+    // choose it again for ever.
+    Odometry seen = odom;
+    if (stalled_command_mps_ != 0.0) {
+      seen.contact = true;
+      seen.commanded_speed_mps = stalled_command_mps_;
+    }
+    if (watch_.observe(seen, t_s, has_goal())) replan(odom);
     if (watch_.take_no_progress()) {
       goal_ = Path{};
       follower_.set_path({});
@@ -94,7 +102,12 @@ class LocalNavigator : public Navigator {
       goal_ = Path{};
       follower_.set_path({});
     }
-    return safety_.limit(follower_.step(odom, t_s, dt_s), odom.pose, odom.speed_mps, safety_points_);
+    const VelocityCommand wanted = follower_.step(odom, t_s, dt_s);
+    const VelocityCommand command = safety_.limit(wanted, odom.pose, odom.speed_mps, safety_points_);
+    const bool stalled = command.forward_mps == 0.0 && std::abs(wanted.forward_mps) >= kStallCommand_mps &&
+                         std::abs(odom.speed_mps) < kStallCommand_mps;
+    stalled_command_mps_ = stalled ? wanted.forward_mps : 0.0;
+    return command;
   }
 
   bool arrived() const override { return arrived_; }
@@ -233,6 +246,8 @@ class LocalNavigator : public Navigator {
       if (i == 0 || keys_2d_[i].first != keys_2d_[i - 1].first) safety_points_.push_back(keys_2d_[i].second);
   }
   static constexpr double kSafetyRange_m = 3.0;
+  static constexpr double kStallCommand_mps = 0.05;  // MotionWatch's least commanded speed
+  double stalled_command_mps_ = 0.0;  // the last step's command the safety check stopped
 
   void replan(const Odometry& odom) {
     if (goal_.empty()) return;

@@ -42,10 +42,26 @@ TEST(MotionWatch, ARefusedStepMarksThePlaceAheadInTheCommandedDirection) {
 
 TEST(MotionWatch, TheSameRefusalTwiceAddsNoPoints) {
   MotionWatch w(MotionWatch::Config{});
-  w.observe(at(1, 1, 0, 1.0, true), 0.0, true);
+  EXPECT_TRUE(w.observe(at(1, 1, 0, 1.0, true), 0.0, true));
   const size_t n = w.points().size();
-  w.observe(at(1, 1, 0, 1.0, true), 0.02, true);
+  EXPECT_FALSE(w.observe(at(1, 1, 0, 1.0, true), 0.02, true));  // nothing new: no replanning
   EXPECT_EQ(w.points().size(), n);
+}
+
+TEST(MotionWatch, BlockedPointsAreForgottenAfterTheMemoryTime) {
+  MotionWatch::Config c;
+  c.memory_s = 30.0;
+  MotionWatch w(c);
+  w.observe(at(0, 0, 0, 1.0, true), 0.0, true);
+  w.observe(at(5, 0, 0, 1.0, true), 20.0, true);
+  const size_t both = w.points().size();
+  w.observe(at(5, 0, 0, 1.0, false), 29.9, true);
+  EXPECT_EQ(w.points().size(), both);
+  w.observe(at(5, 0, 0, 1.0, false), 30.0, true);  // the first refusal's points go
+  ASSERT_EQ(w.points().size(), both / 2);
+  for (const auto& p : w.points()) EXPECT_NEAR(p.p_W.x(), 5.4, 1e-6);
+  w.observe(at(5, 0, 0, 1.0, false), 50.0, true);
+  EXPECT_TRUE(w.points().empty());
 }
 
 TEST(MotionWatch, NoProgressForTheWholeWindowIsReportedOnce) {

@@ -31,9 +31,14 @@ class MotionWatch {
     double no_progress_s = 10.0;
     double progress_m = 1.5;
     int max_points = 3000;  // the memory's size (oldest forgotten first)
+    // Blocked points are forgotten after this long: what the scans do not
+    // show may have been a passing contact, and a memory that only grows
+    // walls the robot in where it once touched something.
+    double memory_s = 30.0;
     static void fields(auto& v, auto& c) {
       v("no_progress_s", c.no_progress_s);
       v("progress_m", c.progress_m);
+      v("memory_s", c.memory_s);
     }
     void validate() const;  // throws std::invalid_argument naming the key
   };
@@ -57,6 +62,7 @@ class MotionWatch {
  private:
   Config config_;
   std::deque<TerrainMap::Point> points_;
+  std::deque<double> stamps_s_;  // when each of points_ was added
   std::vector<Eigen::Vector3d> refusals_;
   std::deque<std::pair<double, Eigen::Vector3d>> track_;  // (t, base) over the last no_progress_s
   double since_s_ = 0.0;

@@ -20,7 +20,11 @@ class SafetyCheck {
   struct Config {
     bool enabled = true;
     double body_radius_m = 0.3;  // the robot's own footprint (the vehicle body's radius)
-    double margin_m = 0.05;      // kept between the body and any obstacle point
+    // Kept between the body and any obstacle point. Below the local
+    // planner's narrowest clearance (CMU: 0.45 m x its smallest path scale
+    // 0.75 = 0.3375 m, i.e. 3.75 cm beyond the body), so a path it accepts
+    // can be driven.
+    double margin_m = 0.03;
     double hold_s = 0.1;         // the command is held this long before braking
     double max_accel_mps2 = 2.5; // braking (copied from the body's limits)
     static void fields(auto& v, auto& c) {
