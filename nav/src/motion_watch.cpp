@@ -47,7 +47,8 @@ bool MotionWatch::observe(const Odometry& odom, double t_s, bool has_goal) {
   const double dir = odom.commanded_speed_mps > 0 ? 1.0 : -1.0;
   const Eigen::Vector2d ahead(std::cos(odom.pose.yaw_rad), std::sin(odom.pose.yaw_rad));
   const Eigen::Vector2d side(-ahead.y(), ahead.x());
-  refusals_.push_back(base);
+  refusals_.push_back(Eigen::Vector3d(base.x() + dir * config_.front_offset_m * ahead.x(),
+                                      base.y() + dir * config_.front_offset_m * ahead.y(), base.z()));
   bool added = false;
   for (double s : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
     const Eigen::Vector2d q = base.head<2>() + dir * config_.front_offset_m * ahead + s * config_.half_width_m * side;

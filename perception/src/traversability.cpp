@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <optional>
 #include <stdexcept>
 
@@ -163,7 +164,39 @@ bool TraversabilityMap::compute_floor(size_t cell) const {
   return bridged(1, 0) || bridged(0, 1);
 }
 
+void TraversabilityMap::set_blocked(const std::vector<Eigen::Vector3d>& places_W, double radius_m) {
+  const auto& g = map_.grid();
+  const int64_t nx = g.dims().x(), ny = g.dims().y(), nz = g.dims().z();
+  std::vector<size_t> columns;
+  const auto n = static_cast<int64_t>(std::ceil(radius_m / map_.resolution_m()));
+  for (const Eigen::Vector3d& p : places_W) {
+    const auto l = map_.local_W(p);
+    for (int64_t dy = -n; dy <= n; ++dy)
+      for (int64_t dx = -n; dx <= n; ++dx) {
+        const int64_t x = l.x() + dx, y = l.y() + dy;
+        if (x < 0 || y < 0 || x >= nx || y >= ny) continue;
+        const Eigen::Vector2d centre = map_.center_W(g.index_of_local(x, y, 0)).head<2>();
+        if ((centre - p.head<2>()).norm() <= radius_m + 0.5 * map_.resolution_m())
+          columns.push_back(static_cast<size_t>(x + y * nx));
+      }
+  }
+  std::sort(columns.begin(), columns.end());
+  columns.erase(std::unique(columns.begin(), columns.end()), columns.end());
+  if (columns == blocked_columns_) return;
+  std::vector<size_t> changed;
+  std::set_symmetric_difference(columns.begin(), columns.end(), blocked_columns_.begin(), blocked_columns_.end(),
+                                std::back_inserter(changed));
+  blocked_columns_ = std::move(columns);
+  for (size_t c : changed)
+    for (int64_t z = 0; z < nz; ++z) cache_[g.index_of_local(static_cast<int64_t>(c) % nx, static_cast<int64_t>(c) / nx, z)] = 0;
+}
+
 uint8_t TraversabilityMap::compute_code(size_t cell) const {
+  if (!blocked_columns_.empty()) {
+    const auto l = map_.grid().local(cell);
+    const auto column = static_cast<size_t>(l.x() + l.y() * map_.grid().dims().x());
+    if (std::binary_search(blocked_columns_.begin(), blocked_columns_.end(), column)) return 1;
+  }
   const double clearance = compute_clearance(cell);
   return clearance > 0.0 ? static_cast<uint8_t>(2 + std::lround(100.0 * clearance)) : 1;
 }

@@ -137,6 +137,31 @@ TEST(Traversability, KeepsClearOfWalls) {
   EXPECT_TRUE(trav.is_traversable(*mid));
 }
 
+TEST(Traversability, BlockedPlacesAreClosedUntilTheSetChanges) {
+  const TwoDecks w;
+  OccupancyMap map(map_config());
+  drive_and_map(w, map, 9.0);
+  TraversabilityMap trav(map, TraversabilityMap::Config{});
+  const auto here = trav.floor_near({5.0, 3.0, 0.3}, 1.0, 0.0);
+  const auto beside = trav.floor_near({5.6, 3.0, 0.3}, 1.0, 0.0);
+  const auto far = trav.floor_near({7.0, 3.0, 0.3}, 1.0, 0.0);
+  ASSERT_TRUE(here && beside && far);
+  ASSERT_TRUE(trav.is_traversable(*here) && trav.is_traversable(*beside));
+  trav.set_blocked({Eigen::Vector3d(5.0, 3.0, 0.0)}, 0.25);
+  EXPECT_FALSE(trav.is_traversable(*here));
+  EXPECT_TRUE(trav.is_traversable(*far));
+  // Blocking the row across the corridor cuts it.
+  std::vector<Eigen::Vector3d> row;
+  for (double y = 0.0; y <= 6.0; y += 0.3) row.emplace_back(5.0, y, 0.0);
+  trav.set_blocked(row, 0.25);
+  const auto start = trav.floor_near({2.0, 3.0, 0.3}, 1.0, 0.0);
+  ASSERT_TRUE(start);
+  EXPECT_FALSE(astar(trav, *start, *far).has_value());
+  trav.set_blocked({}, 0.25);
+  EXPECT_TRUE(trav.is_traversable(*here));
+  EXPECT_TRUE(astar(trav, *start, *far).has_value());
+}
+
 TEST(Traversability, TopOfALowWallIsNotFloor) {
   // A 0.3 m thick, 0.5 m high wall in a room: its top is occupied with free
   // space above (and nothing overhead), but the footprint would not stand on it.

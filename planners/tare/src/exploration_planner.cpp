@@ -26,6 +26,7 @@ void ExplorationConfig::validate() const {
   lookahead.validate();
   if (!(frontier_window_m > 0.0)) throw std::invalid_argument("frontier_window_m: must be > 0");
   if (frontier_cluster_min_cells < 1) throw std::invalid_argument("frontier_cluster_min_cells: must be >= 1");
+  if (!(refusal_memory_s >= 0.0)) throw std::invalid_argument("refusal_memory_s: must be >= 0");
   if (local_tour_kicks < 1) throw std::invalid_argument("local_tour_kicks: must be >= 1");
   if (global_tour_kicks < 1 && global_tour_kicks != -1)
     throw std::invalid_argument("global_tour_kicks: must be >= 1, or -1 for the solver's default (500 + 20 n)");
@@ -202,6 +203,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
 // it ended before the viewpoints (no floor, or a way out of a pocket).
 bool ExplorationPlanner::run_cycle(const Pose2_5& robot, Cycle& c, CycleReport& report) {
   trav_.refresh();
+  note_refusals(c.t_s);
   c.base_W = robot.position_W;
   roadmap_.add_pose(c.base_W, trav_);
   // Where the robot went since the last plan, for arrival at a viewpoint.
@@ -215,6 +217,15 @@ bool ExplorationPlanner::run_cycle(const Pose2_5& robot, Cycle& c, CycleReport& 
   local_tour_stage(robot, c, report);
   goal_stage(c, report);
   return true;
+}
+
+void ExplorationPlanner::note_refusals(double t_s) {
+  if (config_.refusal_memory_s <= 0.0) return;
+  for (const Eigen::Vector3d& p : navigation().refusals_W) refused_W_.emplace_back(t_s, p);
+  while (!refused_W_.empty() && t_s - refused_W_.front().first >= config_.refusal_memory_s) refused_W_.pop_front();
+  std::vector<Eigen::Vector3d> places;
+  for (const auto& [t, p] : refused_W_) places.push_back(p);
+  trav_.set_blocked(places, kRefusalRadius_m);
 }
 
 void ExplorationPlanner::frontier_stage(Cycle& c, CycleReport& report) {

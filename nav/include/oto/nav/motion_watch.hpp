@@ -50,7 +50,8 @@ class MotionWatch {
   bool observe(const Odometry& odom, double t_s, bool has_goal);
   // The remembered blocked points (as terrain obstacle points).
   const std::deque<TerrainMap::Point>& points() const { return points_; }
-  // Where motion failed since the last call (base positions of the refusals).
+  // Where motion failed since the last call: the place front_offset_m ahead
+  // of the base in the commanded direction, at the base's height.
   std::vector<Eigen::Vector3d> take_refusals();
   // True once per stall: the goal made no progress for no_progress_s.
   bool take_no_progress();

@@ -74,6 +74,11 @@ class TraversabilityMap {
 
   // Forget all cached answers.
   void invalidate();
+  // Columns (at every height) where the robot's motion was refused: not
+  // traversable whatever the map says (a hole narrower than a cell reads as
+  // floor: its far wall's returns lie in the floor's layer). Replaces the
+  // previous set: the cells within radius_m of each place.
+  void set_blocked(const std::vector<Eigen::Vector3d>& places_W, double radius_m);
   // Remember the cells the map's last insert changed (call after each
   // insert); refresh() then forgets only the cached answers those cells can
   // reach: the same answers as invalidate(), without recomputing the parts of
@@ -153,6 +158,7 @@ class TraversabilityMap {
   std::vector<std::array<int, 3>> disk_;  // {dx, dy, centre distance in mm}, nearest first, within comfort_m_
   // 0 unknown, 1 not traversable, 2 + clearance in cm (capped at comfort_m_).
   mutable std::vector<uint8_t> cache_;
+  std::vector<size_t> blocked_columns_;  // sorted column indices (x + y * dims.x) of set_blocked
   mutable std::vector<uint8_t> floor_cache_;  // is_floor per cell: 0 unknown, 1 no, 2 yes
   void invalidate(const std::vector<size_t>& changed_cells);
 

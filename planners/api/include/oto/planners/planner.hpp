@@ -29,7 +29,9 @@ struct NavFeedback {
   // Navigation dropped the goal: the robot made no progress towards it (its
   // own odometry told it so; see nav::MotionWatch).
   bool goal_unreachable = false;
-  std::vector<Eigen::Vector3d> refusals_W;  // where commanded motion was refused since the last cycle
+  // Where commanded motion was refused since the last cycle: the place ahead
+  // of the body it was refused at (ground height).
+  std::vector<Eigen::Vector3d> refusals_W;
 };
 
 // One named statistic of a planning cycle (a column of planner_cycles.csv).

@@ -5,6 +5,7 @@
 // vehicle. Fed only with scans and the robot's own pose.
 
 #include <memory>
+#include <deque>
 #include <optional>
 #include <random>
 #include <string>
@@ -56,6 +57,11 @@ struct ExplorationConfig {
   // with the same first goal, at a sixth of the time (not always: a few
   // tours are ordered otherwise). -1: the solver's default.
   int global_tour_kicks = 200;
+  // Where navigation reports refused motion (NavFeedback::refusals_W), the
+  // cells within 0.25 m are closed to the planner for this long (ours; 0:
+  // ignored). A hole narrower than a map cell reads as floor, and only the
+  // refusal shows it.
+  double refusal_memory_s = 0.0;
   // OTO's parts: read by planners::oto::make_planner, which builds the
   // planner with them as strategies (all off: TARE).
   oto::OtoConfig oto;
@@ -77,6 +83,7 @@ struct ExplorationConfig {
     v("frontier_cluster_min_cells", c.frontier_cluster_min_cells);
     v("local_tour_kicks", c.local_tour_kicks);
     v("global_tour_kicks", c.global_tour_kicks);
+    v("refusal_memory_s", c.refusal_memory_s);
   }
   void validate() const;
 };
@@ -178,6 +185,9 @@ class ExplorationPlanner : public Planner {
   void mark_visited(const std::vector<Eigen::Vector3d>& track_W);
   void drop_visited(LocalViewpoints& local);
   bool moving_forward_ = true;  // TARE: flips when the odometry's speed passes -/+0.1 m/s
+  std::deque<std::pair<double, Eigen::Vector3d>> refused_W_;  // (t, place) within refusal_memory_s
+  void note_refusals(double t_s);
+  static constexpr double kRefusalRadius_m = 0.25;
   std::optional<size_t> global_commit_;  // subspace being driven to in global mode
   double global_commit_time_s_ = 0.0;
 };
