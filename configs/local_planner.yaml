@@ -1,0 +1,17 @@
+# Navigation as on the paper's robot (issue 28, not yet the default): CMU's
+# terrain analysis, local planner and path follower drive the robot; TARE and
+# OTO hand over TARE's released lookahead waypoint. The planner's
+# traversability then lets doors the body fits through with 5 cm each side
+# pass wherever its 0.3 m grid falls, and closes places where navigation
+# reports refused motion. Layer it with --config after the profile:
+#   oto_explore --world worlds/indoor.yaml --method tare --config configs/local_planner.yaml
+navigation:
+  mode: local_planner            # ours: follower (default) | local_planner (CMU's stack)
+planner:
+  refusal_memory_s: 120          # ours: cells where motion was refused are closed this long
+  lookahead:
+    motion_goal: lookahead       # TARE release: GetLookAheadPoint / PublishWaypoint
+  traversability:
+    safety_margin_m: 0.05        # ours: a 0.75 m door holds the 0.6 m body with 7.5 cm each side
+    subcell_search_m: 0.15       # ours: clearance searched within the cell (half a 0.3 m cell)
+    support_under_obstacles: true  # ours: a door's jambs stand in its cells' neighbours
