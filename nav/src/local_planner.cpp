@@ -77,6 +77,7 @@ LocalPlanner::Choice LocalPlanner::plan(const Pose2_5& base_W, const Eigen::Vect
         const double a = (10.0 * r - 180.0) / kDeg;
         const Eigen::Vector2f q2(static_cast<float>(std::cos(a) * q.x() + std::sin(a) * q.y()),
                                  static_cast<float>(-std::sin(a) * q.x() + std::cos(a) * q.y()));
+        if (config_.free_away_from_points && q2.x() < 0.0f) continue;
         const PathLibrary::PathSet* near = library_.paths_near(q2);
         if (!near) continue;
         uint8_t* row = &blocked[static_cast<size_t>(r) * PathLibrary::kPaths];

@@ -93,6 +93,23 @@ TEST(LocalPlanner, StopsWhenEveryPathIsBlocked) {
   EXPECT_FALSE(planner.plan(kOrigin, {10, 0, 0}, ring).found);
 }
 
+TEST(LocalPlanner, ARobotPressedAgainstAJambMayStillLeave) {
+  // A wall ends just behind the base, touching its left side: within every
+  // path's clearance round the start (0.45 m x 0.75 at the smallest scale).
+  // Only paths that lead away from it are free, and only with
+  // free_away_from_points (CMU's planner would stop for good).
+  Points jamb;
+  add_box(jamb, -3.0, -0.05, 0.30, 0.50, 1.0);
+  LocalPlanner::Config cmu;
+  cmu.free_away_from_points = false;
+  EXPECT_FALSE(LocalPlanner(cmu).plan(kOrigin, {5, -2, 0}, jamb).found);
+  const auto c = LocalPlanner(LocalPlanner::Config{}).plan(kOrigin, {5, -2, 0}, jamb);
+  ASSERT_TRUE(c.found);
+  const Eigen::Vector3d end = c.path_W.waypoints_W.back();
+  EXPECT_GT(end.x(), 0.5);  // forward, away from the jamb behind
+  EXPECT_LT(end.y(), 0.2);
+}
+
 TEST(LocalPlanner, ShrinksThePathsBeforeGivingUp) {
   // A gap 1.04 m wide 1.5 m ahead: the 1.25-scaled paths' clearance
   // (0.5625 m) finds no way through, the unscaled ones (0.45 m) do.

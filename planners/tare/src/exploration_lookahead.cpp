@@ -162,11 +162,26 @@ void ExplorationPlanner::set_lookahead(const Cycle& c, const LookaheadPath* forw
   in.in_horizon = [&](const Eigen::Vector3d& p) { return h.contains(p); };
   if (const auto r = lookahead_.choose(in)) {
     report.waypoint_W = r->waypoint_W;
+    if (config_.lookahead.hand_over == "path") report.path = path_to_waypoint(c, r->lookahead_W, r->waypoint_W);
     const Eigen::Vector2d d = (r->waypoint_W - c.base_W).head<2>();
     if (d.norm() > 1e-6) lookahead_dir_ = d.normalized();
     report.lookahead_W = r->lookahead_W;
     report.lookahead_kept = r->kept_previous;
   }
+}
+
+// The planner's path from the robot to the lookahead, then on to the
+// waypoint (hand_over: path); empty if the lookahead has no floor the robot's
+// paths reach.
+Path ExplorationPlanner::path_to_waypoint(const Cycle& c, const Eigen::Vector3d& lookahead_W,
+                                          const Eigen::Vector3d& waypoint_W) const {
+  const auto to = trav_.floor_near(lookahead_W, 1.0, 0.6);
+  if (!to) return {};
+  const auto grid = c.field->path_to(*to);
+  if (!grid || grid->cells.size() < 2) return {};
+  Path path = smooth(grid->cells);
+  if ((waypoint_W - path.waypoints_W.back()).head<2>().norm() > 0.5) path.waypoints_W.push_back(waypoint_W);
+  return path;
 }
 
 }  // namespace oto::planners::tare

@@ -8,6 +8,8 @@ namespace oto::planners::tare {
 void LookaheadConfig::validate() const {
   if (motion_goal != "path" && motion_goal != "lookahead")
     throw std::invalid_argument("motion_goal: must be path or lookahead, got '" + motion_goal + "'");
+  if (hand_over != "waypoint" && hand_over != "path")
+    throw std::invalid_argument("hand_over: must be waypoint or path, got '" + hand_over + "'");
   if (!(lookahead_distance_m > 0)) throw std::invalid_argument("lookahead_distance_m: must be > 0");
   if (!(extend_distance_m > 0)) throw std::invalid_argument("extend_distance_m: must be > 0");
   if (!(extend_distance_no_sight_m > 0)) throw std::invalid_argument("extend_distance_no_sight_m: must be > 0");

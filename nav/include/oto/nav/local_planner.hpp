@@ -35,6 +35,12 @@ class LocalPlanner {
     double path_range_step_m = 0.5;   // CMU pathRangeStep
     double goal_clear_range_m = 0.5;  // CMU goalClearRange
     bool two_way_drive = true;        // CMU twoWayDrive (true in the ROS 1 release's launch)
+    // Ours (CMU: false): a point behind a path's start (in the path's own
+    // frame) does not block it. Paths run forward, so such a point can only
+    // lie within the sweep round the start, where every path of every
+    // rotation meets it: a robot pressed against a door jamb had no free
+    // path, not even the ones leading away.
+    bool free_away_from_points = true;
     PathLibrary::Config library;      // CMU searchRadius 0.45 m is library.clearance_m
     static void fields(auto& v, auto& c) {
       v("adjacent_range_m", c.adjacent_range_m);
@@ -49,6 +55,7 @@ class LocalPlanner {
       v("path_range_step_m", c.path_range_step_m);
       v("goal_clear_range_m", c.goal_clear_range_m);
       v("two_way_drive", c.two_way_drive);
+      v("free_away_from_points", c.free_away_from_points);
       v("clearance_m", c.library.clearance_m);
     }
     void validate() const;  // throws std::invalid_argument naming the key

@@ -139,6 +139,7 @@ class ExplorationPlanner : public Planner {
   void set_lookahead(const Cycle& c, const LookaheadPath* forward, const LookaheadPath* backward,
                      CycleReport& report);
   LookaheadPath lookahead_path(const std::vector<Eigen::Vector3d>& points_W) const;
+  Path path_to_waypoint(const Cycle& c, const Eigen::Vector3d& lookahead_W, const Eigen::Vector3d& waypoint_W) const;
   // Stops of the local tour other than its viewpoints (>= 0).
   static constexpr int kPrevious = -1, kExit = -2, kEntry = -3;
   LookaheadPath path_along(const Cycle& c, const std::vector<int>& stops);

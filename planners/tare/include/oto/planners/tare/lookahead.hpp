@@ -33,8 +33,15 @@ struct LookaheadConfig {
   // A viewpoint the robot passes this close to counts as visited (TARE's
   // kNeighborRange; what it promised and did not deliver is given up).
   double visited_radius_m = 3.0;
+  // What navigation is handed: waypoint (TARE: the waypoint alone, which the
+  // local planner heads for in a straight line) or path (ours: the planner's
+  // path to the lookahead, then the waypoint; the line to a lookahead beyond
+  // a door the body fits through with centimetres to spare may cross the
+  // door at an angle no local path can take, and the path leads through it).
+  std::string hand_over = "waypoint";
   static void fields(auto& v, auto& c) {
     v("motion_goal", c.motion_goal);
+    v("hand_over", c.hand_over);
     v("lookahead_distance_m", c.lookahead_distance_m);
     v("extend_distance_m", c.extend_distance_m);
     v("extend_distance_no_sight_m", c.extend_distance_no_sight_m);
