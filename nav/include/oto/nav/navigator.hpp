@@ -60,7 +60,8 @@ class Navigator {
   virtual bool arrived() const = 0;
   // The last scan found no free motion (the local planner stopped the robot).
   virtual bool blocked() const { return false; }
-  // Where commanded motion was refused since the last call (base positions).
+  // Where commanded motion was refused since the last call: the places ahead
+  // of the body (MotionWatch::take_refusals).
   virtual std::vector<Eigen::Vector3d> take_refusals() = 0;
   // True once when the goal was dropped for lack of progress (see MotionWatch).
   virtual bool take_gave_up() = 0;
