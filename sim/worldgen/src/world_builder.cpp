@@ -60,13 +60,6 @@ double point_rect_distance(const Vector2d& p, const AlignedBox2d& r) {
   return d.norm();
 }
 
-double point_segment_distance(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
-  const Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
 // Liang-Barsky: does the closed segment a-b touch the rectangle?
 bool segment_hits_rect(const Vector2d& a, const Vector2d& b, const AlignedBox2d& r) {
   double t0 = 0.0, t1 = 1.0;

@@ -16,13 +16,6 @@ using Eigen::Vector2d;
 
 double cross(const Vector2d& a, const Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-double point_segment_distance(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
-  const Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
 // Do the closed segments p0-p1 and q0-q1 touch? (Collinear overlaps count.)
 bool segments_touch(const Vector2d& p0, const Vector2d& p1, const Vector2d& q0, const Vector2d& q1) {
   constexpr double kEps = 1e-12;
@@ -50,6 +43,13 @@ Eigen::AlignedBox2d bounding_box(const std::vector<Vector2d>& polygon) {
 }
 
 }  // namespace
+
+double point_segment_distance(const Vector2d& p, const Vector2d& a, const Vector2d& b) {
+  const Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
 
 double polygon_area(const std::vector<Vector2d>& polygon) {
   double twice = 0.0;

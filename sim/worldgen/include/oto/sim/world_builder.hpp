@@ -71,6 +71,8 @@ std::vector<Eigen::Vector2d> footprint_polygon(const Solid& solid);
 // footprint (the boundary counts as inside).
 std::optional<double> top_z_at(const Solid& solid, const Eigen::Vector2d& p_W);
 
+// Distance from p to the closed segment a-b.
+double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
 // Planar helpers for convex counter-clockwise polygons.
 bool polygon_contains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p);
 double polygon_area(const std::vector<Eigen::Vector2d>& polygon);  // signed: > 0 counter-clockwise
