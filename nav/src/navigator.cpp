@@ -204,42 +204,39 @@ class LocalNavigator : public Navigator {
   }
 
   // The terrain's obstacle points near the robot, one per 0.2 m voxel (CMU's
-  // local planner thins the terrain cloud at terrainVoxelSize 0.2 m).
+  // local planner thins the terrain cloud at terrainVoxelSize 0.2 m), and in
+  // the same pass the safety check's points: every obstacle point (unthinned)
+  // within kSafetyRange_m, as 2D points one per 5 cm square.
   void gather_obstacles(const Pose2_5& base_W) {
     const auto& lp = config_.local_planner;
+    const Eigen::Vector2d here = base_W.position_W.head<2>();
     keyed_.clear();
+    keys_2d_.clear();
+    auto add_safety = [&](const Eigen::Vector2d& q, double dist) {
+      if (dist >= kSafetyRange_m) return;
+      const auto k = [](double v) { return static_cast<int64_t>(std::floor(v / 0.05)) & 0x7FFFFFFF; };
+      keys_2d_.push_back({(k(q.x()) << 32) | k(q.y()), q});
+    };
     for (const auto& p : terrain_.points()) {
       if (p.height_m <= lp.obstacle_height_m) continue;
-      if ((p.p_W.head<2>().cast<double>() - base_W.position_W.head<2>()).norm() >= lp.adjacent_range_m) continue;
-      const auto q = [](float v) { return static_cast<int64_t>(std::floor(v / 0.2f)) & 0x1FFFFF; };
-      keyed_.push_back({(q(p.p_W.x()) << 42) | (q(p.p_W.y()) << 21) | q(p.p_W.z()), p});
+      const Eigen::Vector2d q = p.p_W.head<2>().cast<double>();
+      const double dist = (q - here).norm();
+      add_safety(q, dist);
+      if (dist >= lp.adjacent_range_m) continue;
+      const auto v = [](float c) { return static_cast<int64_t>(std::floor(c / 0.2f)) & 0x1FFFFF; };
+      keyed_.push_back({(v(p.p_W.x()) << 42) | (v(p.p_W.y()) << 21) | v(p.p_W.z()), p});
     }
     std::stable_sort(keyed_.begin(), keyed_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     obstacles_.clear();
     for (size_t i = 0; i < keyed_.size(); ++i)
       if (i == 0 || keyed_[i].first != keyed_[i - 1].first) obstacles_.push_back(keyed_[i].second);
     // Where motion was refused, whatever the scans say.
-    for (const TerrainMap::Point& p : watch_.points())
-      if ((p.p_W.head<2>().cast<double>() - base_W.position_W.head<2>()).norm() < lp.adjacent_range_m)
-        obstacles_.push_back(p);
-    gather_safety_points(base_W);
-  }
-
-  // The safety check's points: every obstacle point (unthinned) within
-  // kSafetyRange_m, as 2D points one per 5 cm square.
-  void gather_safety_points(const Pose2_5& base_W) {
-    const auto& lp = config_.local_planner;
-    const Eigen::Vector2d here = base_W.position_W.head<2>();
-    keys_2d_.clear();
-    auto add = [&](const TerrainMap::Point& p) {
+    for (const TerrainMap::Point& p : watch_.points()) {
       const Eigen::Vector2d q = p.p_W.head<2>().cast<double>();
-      if ((q - here).norm() >= kSafetyRange_m) return;
-      const auto k = [](double v) { return static_cast<int64_t>(std::floor(v / 0.05)) & 0x7FFFFFFF; };
-      keys_2d_.push_back({(k(q.x()) << 32) | k(q.y()), q});
-    };
-    for (const auto& p : terrain_.points())
-      if (p.height_m > lp.obstacle_height_m) add(p);
-    for (const TerrainMap::Point& p : watch_.points()) add(p);
+      const double dist = (q - here).norm();
+      if (dist < lp.adjacent_range_m) obstacles_.push_back(p);
+      add_safety(q, dist);
+    }
     std::stable_sort(keys_2d_.begin(), keys_2d_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     safety_points_.clear();
     for (size_t i = 0; i < keys_2d_.size(); ++i)
@@ -264,7 +261,7 @@ class LocalNavigator : public Navigator {
   MotionWatch watch_;
   SafetyCheck safety_;
   Path goal_;
-  std::vector<std::pair<int64_t, Eigen::Vector2d>> keys_2d_;  // scratch of gather_safety_points
+  std::vector<std::pair<int64_t, Eigen::Vector2d>> keys_2d_;  // scratch of gather_obstacles (safety points)
   std::vector<Eigen::Vector2d> safety_points_;
   std::vector<std::pair<int64_t, TerrainMap::Point>> keyed_;  // scratch of gather_obstacles
   std::vector<TerrainMap::Point> obstacles_;
