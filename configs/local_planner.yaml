@@ -11,6 +11,8 @@ planner:
   refusal_memory_s: 120          # ours: cells where motion was refused are closed this long
   lookahead:
     motion_goal: lookahead       # TARE release: GetLookAheadPoint / PublishWaypoint
+  selection:
+    reuse_last_selected: true    # TARE release: SolveLocalCoverageProblem's reused_viewpoint_indices
   traversability:
     safety_margin_m: 0.05        # ours: a 0.75 m door holds the 0.6 m body with 7.5 cm each side
     subcell_search_m: 0.15       # ours: clearance searched within the cell (half a 0.3 m cell)

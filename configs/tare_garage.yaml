@@ -16,6 +16,7 @@ planner:
   selection:
     tries: 10                    # randomized greedy set covers per cycle
     min_gain: 15.0
+    reuse_last_selected: false   # ours; TARE's release: true (keeps last cycle's viewpoints that still see min_gain)
   subspaces:
     cell_height_m: 3.5           # one layer per deck
   traversability:

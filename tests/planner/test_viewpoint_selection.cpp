@@ -1,6 +1,6 @@
 // select_local_tour: the closed loop through the robot, the extra stop tied
-// to the robot (TARE's previous lookahead) and the exit and entry of a global
-// loop, on viewpoints along a line.
+// to the robot (TARE's previous lookahead), the exit and entry of a global
+// loop and last cycle's reused viewpoints, on viewpoints along a line.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,8 +43,8 @@ struct Fixture {
     config.tries = 1;
     costs.between = [this](int i, int j) { return std::abs(local.viewpoints[i].base_W.x() - local.viewpoints[j].base_W.x()); };
   }
-  std::optional<LocalTour> run() {
-    return select_local_tour(local, config, [](int, double g) { return g; }, costs, solver, rng);
+  std::optional<LocalTour> run(const std::vector<int>& reused = {}) {
+    return select_local_tour(local, config, [](int, double g) { return g; }, costs, solver, rng, reused);
   }
   double x(const LocalTour& t, size_t k) const { return local.viewpoints[t.viewpoints[k]].base_W.x(); }
 };
@@ -119,6 +119,35 @@ TEST(ViewpointSelection, WithAnEntryTheExtraStopStaysTheRobotsNeighbour) {
   // the extra stop sits between the robot and the entry.
   EXPECT_DOUBLE_EQ(t->length_m, 0 + 2 + 0 + 4 + 2 + 2 + 5 + 3);
   EXPECT_EQ(t->boundary_before, t->extra_before);
+}
+
+// The viewpoint at 2 sees only what the one at 8 sees too: a fresh cover
+// takes 8 alone; last cycle's choice of 2 stays in the cover, and 8 joins
+// it for what 2 does not see.
+TEST(ViewpointSelection, AReusedViewpointStaysInTheCoverThoughAnotherSeesMore) {
+  Fixture f;
+  f.local = on_a_line({2, 8});
+  f.local.viewpoints[1].targets = {0, 1};
+  f.local.viewpoints[1].gain = 40;
+  auto fresh = f.run();
+  ASSERT_TRUE(fresh);
+  ASSERT_EQ(fresh->viewpoints.size(), 1u);
+  EXPECT_DOUBLE_EQ(f.x(*fresh, 0), 8);
+  auto kept = f.run({0});
+  ASSERT_TRUE(kept);
+  ASSERT_EQ(kept->viewpoints.size(), 2u);
+  EXPECT_DOUBLE_EQ(f.x(*kept, 0), 2);
+  EXPECT_DOUBLE_EQ(f.x(*kept, 1), 8);
+  EXPECT_THROW(f.run({2}), std::out_of_range);
+}
+
+TEST(ViewpointSelection, OnlyLastCyclesViewpointsThatStillSeeEnoughAreReused) {
+  LocalViewpoints local = on_a_line({2, 4, 6});
+  local.viewpoints[1].gain = 10;  // below min_gain 15
+  // Cells 100 and 101 were selected last cycle, 102 was not.
+  EXPECT_EQ(reusable_viewpoints(local, {101, 100, 7}, 15.0), (std::vector<int>{0}));
+  EXPECT_EQ(reusable_viewpoints(local, {101, 100, 7}, 10.0), (std::vector<int>{0, 1}));
+  EXPECT_TRUE(reusable_viewpoints(local, {}, 15.0).empty());
 }
 
 }  // namespace

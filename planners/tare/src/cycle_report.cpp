@@ -18,6 +18,7 @@ PlanResult CycleReport::to_result() const {
   count("frontier_cells", frontier_cells);
   count("candidates", viewpoint_candidates);
   count("selected", selected_viewpoints);
+  count("reused", reused_viewpoints);
   count("exploring_subspaces", exploring_subspaces);
   count("target_blocks", target_blocks);
   r.set("target_weight", target_weight);

@@ -383,7 +383,14 @@ void ExplorationPlanner::local_tour_stage(const Pose2_5& robot, Cycle& c, CycleR
     const auto& prev = lookahead_.previous();
     if (prev && local.horizon_W.contains(*prev)) costs.extra_W = *prev;
   }
-  c.tour = select_local_tour(local, config_.selection, ranking.utility, costs, local_solver_, rng_);
+  std::vector<int> reused;
+  if (config_.selection.reuse_last_selected)
+    reused = reusable_viewpoints(local, last_selected_cells_, config_.selection.min_gain);
+  c.tour = select_local_tour(local, config_.selection, ranking.utility, costs, local_solver_, rng_, reused);
+  report.reused_viewpoints = reused.size();
+  last_selected_cells_.clear();
+  if (c.tour)
+    for (int v : c.tour->viewpoints) last_selected_cells_.push_back(local.viewpoints[v].floor_cell);
   report.times.selection_ms = ms_since(t0);
 }
 

@@ -15,10 +15,17 @@ namespace {
 
 // One greedy cover; try 0 is deterministic greedy, later ones randomized.
 std::vector<int> greedy_cover(const LocalViewpoints& local, const SelectionConfig& config,
-                              const UtilityFn& utility, bool randomize, std::mt19937_64& rng) {
+                              const UtilityFn& utility, bool randomize, std::mt19937_64& rng,
+                              const std::vector<int>& reused) {
   std::vector<char> covered(local.targets.size(), 0);
   std::vector<char> used(local.viewpoints.size(), 0);
   std::vector<int> chosen;
+  for (int v : reused) {
+    if (used[v]) continue;
+    used[v] = 1;
+    chosen.push_back(v);
+    for (int t : local.viewpoints[v].targets) covered[t] = 1;
+  }
   for (;;) {
     std::vector<std::pair<double, int>> ranked;  // (utility, index)
     for (int v = 0; v < static_cast<int>(local.viewpoints.size()); ++v) {
@@ -119,17 +126,33 @@ LocalTour order(const std::vector<int>& chosen, const LocalViewpoints& local, co
 
 std::optional<LocalTour> select_local_tour(const LocalViewpoints& local, const SelectionConfig& config,
                                            const UtilityFn& utility, const TourCosts& costs,
-                                           const atsp::AtspSolver& solver, std::mt19937_64& rng) {
+                                           const atsp::AtspSolver& solver, std::mt19937_64& rng,
+                                           const std::vector<int>& reused) {
   config.validate();
+  for (int v : reused)
+    if (v < 0 || v >= static_cast<int>(local.viewpoints.size()))
+      throw std::out_of_range("select_local_tour: reused viewpoint out of range");
   std::optional<LocalTour> best;
   for (int t = 0; t < config.tries; ++t) {
-    const std::vector<int> chosen = greedy_cover(local, config, utility, t > 0, rng);
+    const std::vector<int> chosen = greedy_cover(local, config, utility, t > 0, rng, reused);
     if (chosen.empty()) return std::nullopt;  // nothing worth covering
     LocalTour tour = order(chosen, local, costs, solver);
     for (int v : chosen) tour.covered_gain += local.viewpoints[v].gain;
     if (!best || tour.length_m < best->length_m) best = std::move(tour);
   }
   return best;
+}
+
+std::vector<int> reusable_viewpoints(const LocalViewpoints& local, const std::vector<size_t>& last_floor_cells,
+                                     double min_gain) {
+  std::vector<int> out;
+  for (int v = 0; v < static_cast<int>(local.viewpoints.size()); ++v) {
+    const Viewpoint& vp = local.viewpoints[v];
+    if (vp.gain >= min_gain &&
+        std::find(last_floor_cells.begin(), last_floor_cells.end(), vp.floor_cell) != last_floor_cells.end())
+      out.push_back(v);
+  }
+  return out;
 }
 
 }  // namespace oto::planners::tare

@@ -28,6 +28,7 @@ struct CycleReport {
   size_t frontier_cells = 0;
   size_t viewpoint_candidates = 0;
   size_t selected_viewpoints = 0;
+  size_t reused_viewpoints = 0;  // of them, kept from the last cycle (reuse_last_selected)
   size_t exploring_subspaces = 0;
   size_t unreachable_subspaces = 0;  // exploring subspaces found out of reach (set when done)
   size_t target_blocks = 0;

@@ -171,6 +171,7 @@ class ExplorationPlanner : public Planner {
   std::mt19937_64 rng_;
   static constexpr int kGiveUpCycles = 3;
   std::unordered_map<size_t, int> seen_from_robot_;  // target cell -> cycles seen from the robot
+  std::vector<size_t> last_selected_cells_;  // floor cells of last cycle's tour (reuse_last_selected)
   std::vector<size_t> frontiers_;  // sorted grid indices
   FrontierInspection inspection_;  // frontiers looked at from close by no longer keep subspaces open
   ViewpointCommitment commitment_;  // the local tour's first viewpoint being driven to

@@ -19,11 +19,16 @@ struct SelectionConfig {
   int tries = 10;               // TARE: 10
   int random_pool = 3;          // later tries pick uniformly among the best few
   double min_gain = 15.0;       // stop covering when the best marginal gain (cells) falls below
+  // TARE's release keeps last cycle's selected viewpoints in the new cover
+  // while each alone still sees min_gain (SolveLocalCoverageProblem's
+  // reused_viewpoint_indices); ours (false) covers afresh every cycle.
+  bool reuse_last_selected = false;
   // The keys a config file sets (see oto/sim/yaml_fields.hpp).
   static void fields(auto& v, auto& c) {
     v("tries", c.tries);
     v("random_pool", c.random_pool);
     v("min_gain", c.min_gain);
+    v("reuse_last_selected", c.reuse_last_selected);
   }
   void validate() const;
 };
@@ -67,8 +72,17 @@ struct TourCosts {
   std::optional<Eigen::Vector3d> extra_W;
 };
 
+// reused: viewpoints (indices into local.viewpoints) every cover starts
+// with, whatever their marginal gain (TARE's reused viewpoints; the caller
+// picks them).
 std::optional<LocalTour> select_local_tour(const LocalViewpoints& local, const SelectionConfig& config,
                                            const UtilityFn& utility, const TourCosts& costs,
-                                           const atsp::AtspSolver& solver, std::mt19937_64& rng);
+                                           const atsp::AtspSolver& solver, std::mt19937_64& rng,
+                                           const std::vector<int>& reused = {});
+
+// Last cycle's selected viewpoints that TARE's release selects again: those
+// standing on one of last_floor_cells that alone still see min_gain.
+std::vector<int> reusable_viewpoints(const LocalViewpoints& local, const std::vector<size_t>& last_floor_cells,
+                                     double min_gain);
 
 }  // namespace oto::planners::tare
