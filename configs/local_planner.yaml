@@ -3,10 +3,16 @@
 # OTO hand over TARE's released lookahead waypoint. The planner's
 # traversability then lets doors the body fits through with 5 cm each side
 # pass wherever its 0.3 m grid falls, and closes places where navigation
-# reports refused motion. Layer it with --config after the profile:
+# reports refused motion; the robot drives through narrow doors on their
+# axis and takes wide blocks' tops for obstacles. Layer it with --config
+# after the profile:
 #   oto_explore --world worlds/indoor.yaml --method tare --config configs/local_planner.yaml
 navigation:
   mode: local_planner            # ours: follower (default) | local_planner (CMU's stack)
+  terrain:
+    max_step_m: 0.2              # ours (CMU: none): a block's top is ground only if reached in steps of 0.2 m
+  gap_approach:
+    approach_m: 1.0              # ours (CMU: none): doors narrower than 1.125 m are driven through on their axis
 planner:
   refusal_memory_s: 120          # ours: cells where motion was refused are closed this long
   lookahead:

@@ -144,6 +144,7 @@ oto_nav_test(test_terrain_map nav/test_terrain_map.cpp)
 oto_nav_test(test_local_planner nav/test_local_planner.cpp)
 oto_nav_test(test_motion_watch nav/test_motion_watch.cpp)
 oto_nav_test(test_safety_check nav/test_safety_check.cpp)
+oto_nav_test(test_gap_approach nav/test_gap_approach.cpp)
 
 # CMU's navigation in the closed loop on mini.
 add_executable(test_local_navigation_mini scenario/test_local_navigation_mini.cpp)

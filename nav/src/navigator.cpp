@@ -27,6 +27,7 @@ void NavigationConfig::validate() const {
   nested("path_follower", path_follower);
   nested("motion_watch", motion_watch);
   nested("safety", safety);
+  nested("gap_approach", gap_approach);
 }
 
 namespace {
@@ -149,6 +150,8 @@ class LocalNavigator : public Navigator {
       ahead.push_back(seg >= left ? Eigen::Vector3d(w[i] + left / seg * (w[i + 1] - w[i])) : w[i + 1]);
       left -= seg;
     }
+    way_W_.assign(1, here.head<2>());
+    for (const Eigen::Vector3d& q : ahead) way_W_.push_back(q.head<2>());
     // Ours: back along them while the terrain's obstacles hide the waypoint
     // (the local planner steers by direction only, and a point beyond a door
     // jamb or round a wall's end would send it the wrong way).
@@ -249,7 +252,22 @@ class LocalNavigator : public Navigator {
   void replan(const Odometry& odom) {
     if (goal_.empty()) return;
     gather_obstacles(odom.pose);
-    const LocalPlanner::Choice c = planner_.plan(odom.pose, waypoint(odom.pose.position_W), obstacles_);
+    const Eigen::Vector2d here = odom.pose.position_W.head<2>();
+    Eigen::Vector3d wp = waypoint(odom.pose.position_W);
+    // Ours: a narrow gap on the goal path ahead is driven through on its
+    // axis, straight if the way is clear, else the local planner steers
+    // for its axis.
+    if (const auto gap = find_gap(way_W_, safety_points_, config_.gap_approach)) {
+      if (const auto way = gap_passage(*gap, here, safety_points_, config_.gap_approach)) {
+        Path p;
+        for (const Eigen::Vector2d& q : *way) p.waypoints_W.emplace_back(q.x(), q.y(), odom.pose.position_W.z());
+        blocked_ = false;
+        follower_.set_path(p);
+        return;
+      }
+      wp.head<2>() = gap_waypoint(*gap, here, config_.gap_approach);
+    }
+    const LocalPlanner::Choice c = planner_.plan(odom.pose, wp, obstacles_);
     blocked_ = !c.found;
     follower_.set_path(c.found ? c.path_W : Path{});
   }
@@ -265,6 +283,7 @@ class LocalNavigator : public Navigator {
   std::vector<Eigen::Vector2d> safety_points_;
   std::vector<std::pair<int64_t, TerrainMap::Point>> keyed_;  // scratch of gather_obstacles
   std::vector<TerrainMap::Point> obstacles_;
+  std::vector<Eigen::Vector2d> way_W_;  // the robot, then the goal path up to the waypoint (before pulling back)
   size_t along_ = 0;
   bool arrived_ = false, blocked_ = false, gave_up_ = false;
 };

@@ -21,6 +21,7 @@ void TerrainMap::Config::validate() const {
   require_config(ground_quantile >= 0 && ground_quantile <= 1, "ground_quantile", "must be in [0, 1]");
   require_config(vehicle_height_m > 0, "vehicle_height_m", "must be > 0");
   require_config(min_cell_points >= 1, "min_cell_points", "must be >= 1");
+  require_config(max_step_m >= 0, "max_step_m", "must be >= 0 (0: off)");
 }
 
 TerrainMap::TerrainMap(const Config& config) : config_(config) {
@@ -57,6 +58,7 @@ void TerrainMap::insert(const Scan& scan, const Pose2_5& base_W) {
   thin_and_decay(base_W, scan.stamp_s);
   grid_centre_W_ = base_xy;
   compute_ground(sensor_z);
+  if (config_.max_step_m > 0) lower_to_reachable_ground(base_W.position_W.z());
   // The points of the map with their height above the ground.
   points_.clear();
   for (const Stored& s : stored_) {
@@ -136,6 +138,42 @@ void TerrainMap::compute_ground(double sensor_z) {
     const auto q = std::min<std::ptrdiff_t>(counts_[c] - 1, static_cast<std::ptrdiff_t>(config_.ground_quantile * counts_[c]));
     std::nth_element(first, first + q, last);
     ground_z_[c] = *(first + q);
+  }
+}
+
+// Cells at the robot's height (within a step) and those reached from them in
+// steps of at most max_step_m keep their ground; every other cell with
+// ground takes the ground of the neighbour it is first reached from, so a
+// raised block's points stand above the ground round it.
+void TerrainMap::lower_to_reachable_ground(double base_z) {
+  const int n = config_.cells;
+  const float step = static_cast<float>(config_.max_step_m);
+  auto has_ground = [&](int c) { return counts_[c] >= config_.min_cell_points; };
+  reached_.assign(counts_.size(), 0);
+  queue_.clear();
+  for (int c = 0; c < static_cast<int>(counts_.size()); ++c)
+    if (has_ground(c) && std::abs(ground_z_[c] - static_cast<float>(base_z)) <= step) reached_[c] = 1, queue_.push_back(c);
+  // Two passes over the 4-neighbours: first the step-connected ground, then
+  // the rest from it outwards.
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) {
+      queue_.clear();
+      for (int c = 0; c < static_cast<int>(counts_.size()); ++c)
+        if (reached_[c]) queue_.push_back(c);
+    }
+    for (size_t k = 0; k < queue_.size(); ++k) {
+      const int c = queue_[k], ix = c % n, iy = c / n;
+      const int next[4][2] = {{ix + 1, iy}, {ix - 1, iy}, {ix, iy + 1}, {ix, iy - 1}};
+      for (const auto& [jx, jy] : next) {
+        if (jx < 0 || jy < 0 || jx >= n || jy >= n) continue;
+        const int d = jy * n + jx;
+        if (reached_[d] || !has_ground(d)) continue;
+        if (pass == 0 && std::abs(ground_z_[d] - ground_z_[c]) > step) continue;
+        if (pass == 1) ground_z_[d] = std::min(ground_z_[d], ground_z_[c]);
+        reached_[d] = 1;
+        queue_.push_back(d);
+      }
+    }
   }
 }
 

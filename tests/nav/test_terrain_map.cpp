@@ -105,6 +105,45 @@ TEST(TerrainMap, CellsWithoutGroundAreObstaclesOnlyWhenAsked) {
   }
 }
 
+// Ground sampled every 5 cm within radius 5 m of the origin at height
+// height(x, y).
+template <typename Height>
+Scan terrain_scan(const Height& height) {
+  Scan s;
+  s.origin_W = {0, 0, kSensorHeight};
+  for (double x = -5; x <= 5; x += 0.05)
+    for (double y = -5; y <= 5; y += 0.05)
+      if (std::hypot(x, y) <= 5) s.points_W.emplace_back(x, y, height(x, y));
+  return s;
+}
+
+// The largest height above ground of the points within 5 cm of (x, y).
+float height_at(const TerrainMap& map, double x, double y) {
+  float h = -1.0f;
+  for (const auto& p : map.points())
+    if (std::hypot(p.p_W.x() - x, p.p_W.y() - y) < 0.05) h = std::max(h, p.height_m);
+  return h;
+}
+
+TEST(TerrainMap, WithAStepLimitAWideBlocksTopIsNoGroundButARampIs) {
+  // A 1.2 m square block 0.45 m high at x 2-3.2, and a ramp rising 0.1 m
+  // per metre from x = -1 westwards.
+  const auto height = [](double x, double y) {
+    if (x >= 2.0 && x <= 3.2 && std::abs(y) <= 0.6) return 0.45;
+    return x < -1.0 ? 0.1 * (-1.0 - x) : 0.0;
+  };
+  for (const double step : {0.0, 0.2}) {
+    TerrainMap::Config c;
+    c.max_step_m = step;
+    TerrainMap map(c);
+    map.insert(terrain_scan(height), at(0, 0));
+    // The block's middle: its own top for ground (CMU), or the floor round it.
+    EXPECT_NEAR(height_at(map, 2.6, 0.0), step > 0 ? 0.45f : 0.0f, 1e-5f) << "max_step_m " << step;
+    // Up the ramp 3 m from its foot the ground follows it either way.
+    EXPECT_NEAR(height_at(map, -4.0, 0.0), 0.0f, 0.02f) << "max_step_m " << step;
+  }
+}
+
 TEST(TerrainMap, RejectsBadConfigNamingTheKey) {
   TerrainMap::Config c;
   c.cells = 50;

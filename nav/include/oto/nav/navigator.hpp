@@ -15,6 +15,7 @@
 #include "oto/core/pose.hpp"
 #include "oto/core/scan.hpp"
 #include "oto/nav/cmu_follower.hpp"
+#include "oto/nav/gap_approach.hpp"
 #include "oto/nav/local_planner.hpp"
 #include "oto/nav/motion_watch.hpp"
 #include "oto/nav/safety_check.hpp"
@@ -35,6 +36,7 @@ struct NavigationConfig {
   CmuFollower::Config path_follower;
   MotionWatch::Config motion_watch;  // ours, both modes: blocked places, goals given up
   SafetyCheck::Config safety;        // ours, local_planner mode: commands checked against the points
+  GapApproachConfig gap_approach;    // ours, local_planner mode: narrow gaps approached on their axis
   static void fields(auto& v, auto& c) {
     v("mode", c.mode);
     v("waypoint_ahead_m", c.waypoint_ahead_m);
@@ -44,6 +46,7 @@ struct NavigationConfig {
     v.section("path_follower", c.path_follower);
     v.section("motion_watch", c.motion_watch);
     v.section("safety", c.safety);
+    v.section("gap_approach", c.gap_approach);
   }
   void validate() const;  // throws std::invalid_argument naming the key
 };

@@ -37,6 +37,12 @@ class TerrainMap {
     double vehicle_height_m = 1.5;    // CMU vehicleHeight: points higher above ground are ignored
     int min_cell_points = 10;         // CMU minBlockPointNum: fewer and a cell has no ground
     bool no_ground_is_obstacle = false;  // CMU noDataObstacle (false in its release); holes and drop-offs need true
+    // Ours (0: off, CMU): ground is ground only where the robot could drive
+    // onto it, in steps of at most this from cells at its own height. A
+    // block wider than a cell's 3 x 3 neighbourhood (a box, a platform's
+    // edge) otherwise has its top for ground, and nothing on it is an
+    // obstacle; with this, its points count from the ground beside it.
+    double max_step_m = 0.0;
     static void fields(auto& v, auto& c) {
       v("point_voxel_m", c.point_voxel_m);
       v("decay_time_s", c.decay_time_s);
@@ -51,6 +57,7 @@ class TerrainMap {
       v("vehicle_height_m", c.vehicle_height_m);
       v("min_cell_points", c.min_cell_points);
       v("no_ground_is_obstacle", c.no_ground_is_obstacle);
+      v("max_step_m", c.max_step_m);
     }
     void validate() const;  // throws std::invalid_argument naming the key
   };
@@ -87,6 +94,7 @@ class TerrainMap {
   };
   void thin_and_decay(const Pose2_5& base_W, double now_s);
   void compute_ground(double sensor_z);
+  void lower_to_reachable_ground(double base_z);
   int cell_index(const Eigen::Vector2d& p_W) const;  // -1 outside the grid
 
   Config config_;
@@ -97,6 +105,8 @@ class TerrainMap {
   std::vector<std::pair<int, float>> cells_of_;
   std::vector<float> heights_;
   std::vector<int> begin_, fill_;
+  std::vector<int> queue_;           // scratch of lower_to_reachable_ground
+  std::vector<uint8_t> reached_;
   Eigen::Vector2d grid_centre_W_{0, 0};
   std::vector<Point> points_;
   bool started_ = false, moved_away_ = false;
