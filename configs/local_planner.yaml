@@ -10,7 +10,7 @@
 navigation:
   mode: local_planner            # ours: follower (default) | local_planner (CMU's stack)
   terrain:
-    max_step_m: 0.2              # ours (CMU: none): a block's top is ground only if reached in steps of 0.2 m
+    max_step_m: 0.15             # ours (CMU: none): ground only where reached in steps of 0.15 m; higher edges are walls or drops
   gap_approach:
     approach_m: 1.0              # ours (CMU: none): doors narrower than 1.125 m are driven through on their axis
 planner:

@@ -62,10 +62,11 @@ std::string repository_commit(const fs::path& repo) {
 fs::path runlog_file(const fs::path& out) { return out / "runs.md"; }
 
 void append_run_start(const fs::path& out, const apps::MachineInfo& m, const std::string& commit,
-                      const std::string& command_line) {
+                      const std::string& command_line, const fs::path& profiles) {
   std::string t = "\n## Run started " + utc_now() + "\n\n";
   t += "- command: `" + command_line + "`\n";
   t += "- repository commit: " + commit + "\n";
+  t += "- planner profiles from: " + profiles.string() + "\n";
   t += "- program: " + apps::version_line("oto_bench") + "; bench folder format " +
        std::to_string(apps::kBenchFormatVersion) + "\n";
   t += "- host: " + m.host + "; " + m.os + "; " + m.kernel + "\n";

@@ -22,7 +22,7 @@ std::string repository_commit(const fs::path& repo);
 fs::path runlog_file(const fs::path& out);
 
 void append_run_start(const fs::path& out, const apps::MachineInfo& machine, const std::string& commit,
-                      const std::string& command_line);
+                      const std::string& command_line, const fs::path& profiles);
 void append_run_end(const fs::path& out, double wall_s, int exit_code);
 
 // The log as a section of table.md ("" if there is none).

@@ -295,13 +295,19 @@ int run_command(const Args& a) {
     if (!fs::is_directory(d)) throw UsageError("--caps-from: no such folder '" + d.string() + "'");
   ensure_writable(a.out);
 
+  // The trials take their planner profiles from the bench's repository
+  // (unless OTO_CONFIG_DIR names a folder), as they take its worlds.
+  const char* profiles_env = std::getenv("OTO_CONFIG_DIR");
+  const fs::path profiles = profiles_env ? fs::path(profiles_env) : fs::absolute(a.repo / "configs");
+  if (!profiles_env) ::setenv("OTO_CONFIG_DIR", profiles.c_str(), 1);
+
   RunOptions options;
   options.out = a.out;
   options.oto_explore = fs::absolute(explore);
   options.jobs = a.jobs;
   options.resume = a.resume;
   options.caps_from = a.caps_from;
-  append_run_start(a.out, apps::this_machine(), repository_commit(a.repo), a.command_line);
+  append_run_start(a.out, apps::this_machine(), repository_commit(a.repo), a.command_line, profiles);
   const auto started = std::chrono::steady_clock::now();
   const auto wall_s = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -58,6 +58,7 @@ void TerrainMap::insert(const Scan& scan, const Pose2_5& base_W) {
   thin_and_decay(base_W, scan.stamp_s);
   grid_centre_W_ = base_xy;
   compute_ground(sensor_z);
+  drops_.clear();
   if (config_.max_step_m > 0) lower_to_reachable_ground(base_W.position_W.z());
   // The points of the map with their height above the ground.
   points_.clear();
@@ -68,6 +69,15 @@ void TerrainMap::insert(const Scan& scan, const Pose2_5& base_W) {
     if (c < 0 || counts_[c] < config_.min_cell_points) continue;
     const float h = s.p_W.z() - ground_z_[c];
     if (h >= 0.0f && h < config_.vehicle_height_m) points_.push_back({s.p_W, h});
+  }
+  // Drops (max_step_m): one point of vehicle height per cell, as for cells
+  // without ground.
+  for (const int c : drops_) {
+    const int half = config_.cells / 2;
+    const Eigen::Vector2d at = grid_centre_W_ + config_.cell_m * Eigen::Vector2d(c % config_.cells - half, c / config_.cells - half);
+    points_.push_back({Eigen::Vector3f(static_cast<float>(at.x()), static_cast<float>(at.y()),
+                                       static_cast<float>(base_W.position_W.z())),
+                       static_cast<float>(config_.vehicle_height_m)});
   }
   if (config_.no_ground_is_obstacle && moved_away_) {
     const int half = config_.cells / 2;
@@ -173,6 +183,27 @@ void TerrainMap::lower_to_reachable_ground(double base_z) {
         reached_[d] = 1;
         queue_.push_back(d);
       }
+    }
+  }
+  // Steps too high between neighbours that are both ground (a ramp's side,
+  // reached from its foot): the side away from the robot's height is a
+  // wall if higher (its points count from the lower side's ground) and a
+  // drop if lower.
+  drops_.clear();
+  const std::vector<float> ground = ground_z_;
+  for (int c = 0; c < static_cast<int>(counts_.size()); ++c) {
+    if (!has_ground(c)) continue;
+    const int ix = c % n, iy = c / n;
+    const int next[2][2] = {{ix + 1, iy}, {ix, iy + 1}};
+    for (const auto& [jx, jy] : next) {
+      if (jx >= n || jy >= n) continue;
+      const int d = jy * n + jx;
+      if (!has_ground(d) || std::abs(ground[d] - ground[c]) <= step) continue;
+      const float bz = static_cast<float>(base_z);
+      const bool c_far = std::abs(ground[c] - bz) > std::abs(ground[d] - bz);
+      const int far = c_far ? c : d, near = c_far ? d : c;
+      if (ground[far] < ground[near]) drops_.push_back(far);
+      else ground_z_[far] = std::min(ground_z_[far], ground[near]);
     }
   }
 }

@@ -144,6 +144,39 @@ TEST(TerrainMap, WithAStepLimitAWideBlocksTopIsNoGroundButARampIs) {
   }
 }
 
+// A 0.3 m high platform west of x = 1 joined to the floor by a ramp north
+// of y = 2 (reached from its foot, the platform is ground): its edge is a
+// drop seen from on top and a wall seen from the floor.
+TEST(TerrainMap, WithAStepLimitAnEdgeIsADropFromAboveAndAWallFromBelow) {
+  const auto height = [](double x, double y) {
+    if (x >= 1.0) return 0.0;
+    if (y < 2.0) return 0.3;
+    return std::clamp(0.3 - 0.1 * (y - 2.0), 0.0, 0.3);  // down to the floor over 3 m
+  };
+  TerrainMap::Config c;
+  c.max_step_m = 0.15;
+  const Scan scan = terrain_scan(height);
+  const auto drop_points_near = [&](const TerrainMap& map, double x, double y) {
+    size_t n = 0;
+    for (const auto& p : map.points())
+      if (p.height_m >= c.vehicle_height_m && std::hypot(p.p_W.x() - x, p.p_W.y() - y) < 0.3) ++n;
+    return n;
+  };
+  // On the platform at (0, 0), 0.3 m up: the floor beyond its edge is a drop.
+  TerrainMap above(c);
+  Scan up = scan;
+  up.origin_W.z() += 0.3;
+  above.insert(up, Pose2_5{{0.0, 0.0, 0.3}, 0.0});
+  EXPECT_GT(drop_points_near(above, 1.2, 0.0), 0u);
+  EXPECT_EQ(drop_points_near(above, 0.0, 0.0), 0u);
+  // On the floor at (2, 0): the platform's edge stands 0.3 m above ground.
+  TerrainMap below(c);
+  Scan down = scan;
+  below.insert(down, at(2.0, 0.0));
+  EXPECT_EQ(drop_points_near(below, 1.2, 0.0), 0u);
+  EXPECT_NEAR(height_at(below, 0.9, 0.0), 0.3f, 1e-5f);
+}
+
 TEST(TerrainMap, RejectsBadConfigNamingTheKey) {
   TerrainMap::Config c;
   c.cells = 50;

@@ -42,6 +42,9 @@ class TerrainMap {
     // block wider than a cell's 3 x 3 neighbourhood (a box, a platform's
     // edge) otherwise has its top for ground, and nothing on it is an
     // obstacle; with this, its points count from the ground beside it.
+    // Where neighbouring cells differ by more (a ramp's side), the one away
+    // from the robot's height is a wall if higher and a drop (an obstacle
+    // point) if lower.
     double max_step_m = 0.0;
     static void fields(auto& v, auto& c) {
       v("point_voxel_m", c.point_voxel_m);
@@ -107,6 +110,7 @@ class TerrainMap {
   std::vector<int> begin_, fill_;
   std::vector<int> queue_;           // scratch of lower_to_reachable_ground
   std::vector<uint8_t> reached_;
+  std::vector<int> drops_;           // cells beyond a drop (max_step_m)
   Eigen::Vector2d grid_centre_W_{0, 0};
   std::vector<Point> points_;
   bool started_ = false, moved_away_ = false;
