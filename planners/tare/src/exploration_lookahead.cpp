@@ -114,10 +114,13 @@ void ExplorationPlanner::drop_visited(LocalViewpoints& local) {
     for (int t : v.targets) seen[t] = 1;
     return true;
   });
-  // What the visited viewpoints see is covered from now on, and worth
-  // nothing to the others this cycle.
+  // The surface the visited viewpoints see is covered from now on, and
+  // worth nothing to the others this cycle (TARE's UpdateCoveredArea);
+  // frontiers stay targets for the viewpoints not visited (its
+  // GetUncoveredArea counts them for every unvisited candidate that sees
+  // them).
   for (size_t t = 0; t < local.targets.size(); ++t) {
-    if (!seen[t]) continue;
+    if (!seen[t] || local.targets[t].frontier) continue;
     for (size_t cell : local.targets[t].cells) coverage_.give_up(cell);
     local.targets[t].weight = 0;
   }
