@@ -10,6 +10,7 @@ add_library(oto_perception
   src/line_of_sight.cpp
   src/roadmap.cpp
   src/path_smoothing.cpp
+  src/refusal_memory.cpp
 )
 target_include_directories(oto_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(oto_perception SYSTEM PUBLIC ${OCTOMAP_INCLUDE_DIRS})

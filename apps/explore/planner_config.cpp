@@ -43,6 +43,7 @@ Config baseline_config(const sim::Scenario& scenario, const std::vector<std::fil
   Config c;
   c.map = shared.map;
   c.traversability = shared.traversability;
+  c.refusal_memory_s = shared.refusal_memory_s;
   const auto& lidar = scenario.config().lidar;
   c.gain.sensor_height_m = shared.viewpoints.sensor_height_m;
   c.gain.vertical_fov_half_deg = shared.viewpoints.vertical_fov_half_deg;

@@ -70,11 +70,15 @@ void TerrainMap::insert(const Scan& scan, const Pose2_5& base_W) {
     const float h = s.p_W.z() - ground_z_[c];
     if (h >= 0.0f && h < config_.vehicle_height_m) points_.push_back({s.p_W, h});
   }
-  // Drops (max_step_m): one point of vehicle height per cell, as for cells
-  // without ground.
-  for (const int c : drops_) {
+  // Drops (max_step_m): one point of vehicle height on the border of the
+  // two cells (the edge lies there or beyond, in the lower cell), as for
+  // cells without ground.
+  for (const auto& [near, far] : drops_) {
     const int half = config_.cells / 2;
-    const Eigen::Vector2d at = grid_centre_W_ + config_.cell_m * Eigen::Vector2d(c % config_.cells - half, c / config_.cells - half);
+    const auto centre = [&](int c) {
+      return Eigen::Vector2d(grid_centre_W_ + config_.cell_m * Eigen::Vector2d(c % config_.cells - half, c / config_.cells - half));
+    };
+    const Eigen::Vector2d at = 0.5 * (centre(near) + centre(far));
     points_.push_back({Eigen::Vector3f(static_cast<float>(at.x()), static_cast<float>(at.y()),
                                        static_cast<float>(base_W.position_W.z())),
                        static_cast<float>(config_.vehicle_height_m)});
@@ -121,6 +125,8 @@ void TerrainMap::compute_ground(double sensor_z) {
   // Each point counts for its cell's 3 x 3 neighbourhood: heights gathered
   // per cell in one flat array (counted, then filled), then the quantile.
   std::fill(counts_.begin(), counts_.end(), 0);
+  own_count_.assign(counts_.size(), 0);
+  own_low_.assign(counts_.size(), 0.0f);
   cells_of_.clear();
   for (const Stored& s : stored_) {
     // As CMU: the points between minRelZ and maxRelZ of the sensor make the ground.
@@ -128,6 +134,7 @@ void TerrainMap::compute_ground(double sensor_z) {
     if (rel_z <= config_.min_rel_z_m || rel_z >= config_.max_rel_z_m) continue;
     const int c = cell_index(s.p_W.head<2>().cast<double>());
     if (c < 0) continue;
+    own_low_[c] = own_count_[c]++ ? std::min(own_low_[c], s.p_W.z()) : s.p_W.z();
     const int ix = c % n, iy = c / n;
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
@@ -151,22 +158,28 @@ void TerrainMap::compute_ground(double sensor_z) {
   }
 }
 
-// Cells at the robot's height (within a step) and those reached from them in
-// steps of at most max_step_m keep their ground; every other cell with
-// ground takes the ground of the neighbour it is first reached from, so a
-// raised block's points stand above the ground round it.
+// Steps are judged on each cell's own lowest return (the ground, a quantile
+// over the 3 x 3 neighbourhood, smooths a box's edge into a ramp). Cells at
+// the robot's height (within a step) and those reached from them in steps
+// of at most max_step_m keep their ground (at most their own lowest return);
+// every other cell takes the ground of the neighbour it is first reached
+// from, or the robot's height if it is raised and not reached at all; where
+// two neighbours differ by more than a step, the one away from the robot's
+// height is a wall if higher and a drop if lower.
 void TerrainMap::lower_to_reachable_ground(double base_z) {
   const int n = config_.cells;
-  const float step = static_cast<float>(config_.max_step_m);
+  const float step = static_cast<float>(config_.max_step_m), bz = static_cast<float>(base_z);
   auto has_ground = [&](int c) { return counts_[c] >= config_.min_cell_points; };
+  auto level = [&](int c) { return own_count_[c] > 0 ? std::min(own_low_[c], ground_z_[c]) : ground_z_[c]; };
   reached_.assign(counts_.size(), 0);
   queue_.clear();
   for (int c = 0; c < static_cast<int>(counts_.size()); ++c)
-    if (has_ground(c) && std::abs(ground_z_[c] - static_cast<float>(base_z)) <= step) reached_[c] = 1, queue_.push_back(c);
+    if (has_ground(c) && std::abs(level(c) - bz) <= step) reached_[c] = 1, queue_.push_back(c);
   // Two passes over the 4-neighbours: first the step-connected ground, then
   // the rest from it outwards.
   for (int pass = 0; pass < 2; ++pass) {
     if (pass == 1) {
+      for (const int c : queue_) ground_z_[c] = level(c);
       queue_.clear();
       for (int c = 0; c < static_cast<int>(counts_.size()); ++c)
         if (reached_[c]) queue_.push_back(c);
@@ -178,19 +191,18 @@ void TerrainMap::lower_to_reachable_ground(double base_z) {
         if (jx < 0 || jy < 0 || jx >= n || jy >= n) continue;
         const int d = jy * n + jx;
         if (reached_[d] || !has_ground(d)) continue;
-        if (pass == 0 && std::abs(ground_z_[d] - ground_z_[c]) > step) continue;
+        if (pass == 0 && std::abs(level(d) - level(c)) > step) continue;
         if (pass == 1) ground_z_[d] = std::min(ground_z_[d], ground_z_[c]);
         reached_[d] = 1;
         queue_.push_back(d);
       }
     }
   }
-  // Steps too high between neighbours that are both ground (a ramp's side,
-  // reached from its foot): the side away from the robot's height is a
-  // wall if higher (its points count from the lower side's ground) and a
-  // drop if lower.
+  for (int c = 0; c < static_cast<int>(counts_.size()); ++c)
+    if (has_ground(c) && !reached_[c] && ground_z_[c] > bz + step) ground_z_[c] = bz;
   drops_.clear();
-  const std::vector<float> ground = ground_z_;
+  levels_.resize(counts_.size());
+  for (int c = 0; c < static_cast<int>(counts_.size()); ++c) levels_[c] = own_count_[c] > 0 ? own_low_[c] : ground_z_[c];
   for (int c = 0; c < static_cast<int>(counts_.size()); ++c) {
     if (!has_ground(c)) continue;
     const int ix = c % n, iy = c / n;
@@ -198,12 +210,11 @@ void TerrainMap::lower_to_reachable_ground(double base_z) {
     for (const auto& [jx, jy] : next) {
       if (jx >= n || jy >= n) continue;
       const int d = jy * n + jx;
-      if (!has_ground(d) || std::abs(ground[d] - ground[c]) <= step) continue;
-      const float bz = static_cast<float>(base_z);
-      const bool c_far = std::abs(ground[c] - bz) > std::abs(ground[d] - bz);
+      if (!has_ground(d) || std::abs(levels_[d] - levels_[c]) <= step) continue;
+      const bool c_far = std::abs(levels_[c] - bz) > std::abs(levels_[d] - bz);
       const int far = c_far ? c : d, near = c_far ? d : c;
-      if (ground[far] < ground[near]) drops_.push_back(far);
-      else ground_z_[far] = std::min(ground_z_[far], ground[near]);
+      if (levels_[far] < levels_[near]) drops_.push_back({near, far});
+      else ground_z_[far] = std::min(ground_z_[far], levels_[near]);
     }
   }
 }

@@ -167,14 +167,56 @@ TEST(TerrainMap, WithAStepLimitAnEdgeIsADropFromAboveAndAWallFromBelow) {
   Scan up = scan;
   up.origin_W.z() += 0.3;
   above.insert(up, Pose2_5{{0.0, 0.0, 0.3}, 0.0});
-  EXPECT_GT(drop_points_near(above, 1.2, 0.0), 0u);
+  EXPECT_GT(drop_points_near(above, 1.0, 0.0), 0u);  // on the edge
   EXPECT_EQ(drop_points_near(above, 0.0, 0.0), 0u);
   // On the floor at (2, 0): the platform's edge stands 0.3 m above ground.
   TerrainMap below(c);
   Scan down = scan;
   below.insert(down, at(2.0, 0.0));
-  EXPECT_EQ(drop_points_near(below, 1.2, 0.0), 0u);
+  EXPECT_EQ(drop_points_near(below, 1.0, 0.0), 0u);
   EXPECT_NEAR(height_at(below, 0.9, 0.0), 0.3f, 1e-5f);
+}
+
+// A 0.7 m box 0.6 m high with the floor round it and its four faces seen:
+// the neighbourhood quantile smooths its edges into slopes of small steps,
+// but its own cells' lowest returns do not.
+TEST(TerrainMap, WithAStepLimitABoxWithItsFacesIsAnObstacleToItsEdge) {
+  Scan s = terrain_scan([](double x, double y) { return x >= 3.0 && x <= 3.7 && std::abs(y) <= 0.35 ? 0.6 : 0.0; });
+  for (double z = 0.0; z <= 0.6; z += 0.05)
+    for (double t = -0.35; t <= 0.35; t += 0.05) {
+      s.points_W.emplace_back(3.0, t, z);
+      s.points_W.emplace_back(3.7, t, z);
+      s.points_W.emplace_back(3.35 + t, -0.35, z);
+      s.points_W.emplace_back(3.35 + t, 0.35, z);
+    }
+  TerrainMap::Config c;
+  c.max_step_m = 0.15;
+  TerrainMap map(c);
+  map.insert(s, at(0, 0));
+  for (const double x : {3.1, 3.35, 3.6})
+    for (const double y : {-0.25, 0.0, 0.25}) EXPECT_GT(height_at(map, x, y), 0.4f) << x << ", " << y;
+  EXPECT_NEAR(height_at(map, 2.0, 0.0), 0.0f, 1e-5f);
+}
+
+// A box seen only from above and from its face, no floor round it yet: its
+// points count from the robot's height.
+TEST(TerrainMap, WithAStepLimitABoxWithNoFloorSeenRoundItIsAnObstacle) {
+  Scan s;
+  s.origin_W = {0, 0, kSensorHeight};
+  for (double x = -1; x <= 1; x += 0.05)
+    for (double y = -1; y <= 1; y += 0.05) s.points_W.emplace_back(x, y, 0.0);  // the floor under the robot
+  for (double x = 3.0; x <= 3.7; x += 0.05)
+    for (double y = -0.35; y <= 0.35; y += 0.05) s.points_W.emplace_back(x, y, 0.6);  // the box's top
+  for (double z = 0.2; z <= 0.6; z += 0.05)
+    for (double y = -0.35; y <= 0.35; y += 0.05) s.points_W.emplace_back(2.98, y, z);  // its face
+  TerrainMap::Config c;
+  c.min_cell_points = 5;
+  for (const double step : {0.0, 0.15}) {
+    c.max_step_m = step;
+    TerrainMap map(c);
+    map.insert(s, at(0, 0));
+    EXPECT_NEAR(height_at(map, 3.35, 0.0), step > 0 ? 0.6f : 0.0f, 1e-5f) << "max_step_m " << step;
+  }
 }
 
 TEST(TerrainMap, RejectsBadConfigNamingTheKey) {

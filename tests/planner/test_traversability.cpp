@@ -7,6 +7,7 @@
 #include "analytic_scans.hpp"
 #include "modules.hpp"
 #include "oto/perception/graph_search.hpp"
+#include "oto/perception/refusal_memory.hpp"
 #include "oto/perception/traversability.hpp"
 
 namespace oto::testing {
@@ -160,6 +161,27 @@ TEST(Traversability, BlockedPlacesAreClosedUntilTheSetChanges) {
   trav.set_blocked({}, 0.25);
   EXPECT_TRUE(trav.is_traversable(*here));
   EXPECT_TRUE(astar(trav, *start, *far).has_value());
+}
+
+TEST(RefusalMemory, ARefusedPlaceIsClosedForTheMemorysDurationOnly) {
+  const TwoDecks w;
+  OccupancyMap map(map_config());
+  drive_and_map(w, map, 9.0);
+  TraversabilityMap trav(map, TraversabilityMap::Config{});
+  const auto here = trav.floor_near({5.0, 3.0, 0.3}, 1.0, 0.0);
+  ASSERT_TRUE(here && trav.is_traversable(*here));
+  RefusalMemory off(0.0);
+  off.update({Eigen::Vector3d(5.0, 3.0, 0.0)}, 10.0, trav);
+  EXPECT_TRUE(trav.is_traversable(*here));
+  RefusalMemory memory(30.0);
+  memory.update({Eigen::Vector3d(5.0, 3.0, 0.0)}, 10.0, trav);
+  EXPECT_FALSE(trav.is_traversable(*here));
+  memory.update({}, 39.9, trav);  // nothing new: still remembered
+  EXPECT_FALSE(trav.is_traversable(*here));
+  EXPECT_EQ(memory.remembered(), 1u);
+  memory.update({}, 40.0, trav);  // 30 s on: forgotten
+  EXPECT_TRUE(trav.is_traversable(*here));
+  EXPECT_EQ(memory.remembered(), 0u);
 }
 
 TEST(Traversability, TopOfALowWallIsNotFloor) {

@@ -125,6 +125,7 @@ GbpPlanner::GbpPlanner(const Config& config, const Pose2_5& start)
     : config_(config),
       map_((config.validate(), perception::OccupancyMap::for_start(config.map, start.position_W.z()))),
       trav_(map_, config.traversability),
+      refusals_(config.refusal_memory_s),
       search_(trav_),
       gain_(map_, config.gain),
       rng_(config.seed),
@@ -397,6 +398,7 @@ PlanResult GbpPlanner::plan(const Pose2_5& robot, double t_s) {
   const auto t_start = Clock::now();
   PlanResult result;
   trav_.refresh();
+  refusals_.update(navigation().refusals_W, t_s, trav_);
   gain_cache_.clear();
   auto finish = [&](PlanResult& r) -> PlanResult& {
     r.set("frontier_cells", static_cast<double>(frontiers_.size()));

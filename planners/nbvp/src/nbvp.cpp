@@ -44,6 +44,7 @@ NbvpPlanner::NbvpPlanner(const Config& config, const Pose2_5& start)
     : config_(config),
       map_((config.validate(), perception::OccupancyMap::for_start(config.map, start.position_W.z()))),
       trav_(map_, config.traversability),
+      refusals_(config.refusal_memory_s),
       gain_(map_, config.gain),
       rng_(config.seed) {}
 
@@ -162,10 +163,11 @@ Path NbvpPlanner::execute(int best) {
   return drive_path(trav_, prefix.points_W);
 }
 
-PlanResult NbvpPlanner::plan(const Pose2_5& robot, double /*t_s*/) {
+PlanResult NbvpPlanner::plan(const Pose2_5& robot, double t_s) {
   const auto t_start = Clock::now();
   PlanResult result;
   trav_.refresh();
+  refusals_.update(navigation().refusals_W, t_s, trav_);
   best_branch_.clear();
   const auto root = trav_.floor_near(robot.position_W + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0);
   if (!root) {

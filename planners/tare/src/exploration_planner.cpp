@@ -67,7 +67,8 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
         if (config.lookahead.waypoint_mode()) k.reached_radius_m = config.lookahead.visited_radius_m;
         return k;
       }()),
-      lookahead_(config.lookahead) {
+      lookahead_(config.lookahead),
+      refusals_(config.refusal_memory_s) {
   if (config_.oto.any() && !strategies_.for_oto_parts)
     throw std::invalid_argument("oto: OTO's parts are switched on: build the planner with planners::oto::make_planner");
   if (!strategies_.frontiers || !strategies_.ranking)
@@ -203,7 +204,7 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
 // it ended before the viewpoints (no floor, or a way out of a pocket).
 bool ExplorationPlanner::run_cycle(const Pose2_5& robot, Cycle& c, CycleReport& report) {
   trav_.refresh();
-  note_refusals(c.t_s);
+  refusals_.update(navigation().refusals_W, c.t_s, trav_);
   c.base_W = robot.position_W;
   roadmap_.add_pose(c.base_W, trav_);
   // Where the robot went since the last plan, for arrival at a viewpoint.
@@ -217,15 +218,6 @@ bool ExplorationPlanner::run_cycle(const Pose2_5& robot, Cycle& c, CycleReport& 
   local_tour_stage(robot, c, report);
   goal_stage(c, report);
   return true;
-}
-
-void ExplorationPlanner::note_refusals(double t_s) {
-  if (config_.refusal_memory_s <= 0.0) return;
-  for (const Eigen::Vector3d& p : navigation().refusals_W) refused_W_.emplace_back(t_s, p);
-  while (!refused_W_.empty() && t_s - refused_W_.front().first >= config_.refusal_memory_s) refused_W_.pop_front();
-  std::vector<Eigen::Vector3d> places;
-  for (const auto& [t, p] : refused_W_) places.push_back(p);
-  trav_.set_blocked(places, kRefusalRadius_m);
 }
 
 void ExplorationPlanner::frontier_stage(Cycle& c, CycleReport& report) {

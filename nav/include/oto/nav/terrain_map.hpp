@@ -41,10 +41,11 @@ class TerrainMap {
     // onto it, in steps of at most this from cells at its own height. A
     // block wider than a cell's 3 x 3 neighbourhood (a box, a platform's
     // edge) otherwise has its top for ground, and nothing on it is an
-    // obstacle; with this, its points count from the ground beside it.
-    // Where neighbouring cells differ by more (a ramp's side), the one away
-    // from the robot's height is a wall if higher and a drop (an obstacle
-    // point) if lower.
+    // obstacle; with this, its points count from the ground beside it (or
+    // from the robot's height, with no ground round it yet). Where
+    // neighbouring cells differ by more (a ramp's side), the one away from
+    // the robot's height is a wall if higher and a drop (an obstacle point)
+    // if lower.
     double max_step_m = 0.0;
     static void fields(auto& v, auto& c) {
       v("point_voxel_m", c.point_voxel_m);
@@ -110,7 +111,10 @@ class TerrainMap {
   std::vector<int> begin_, fill_;
   std::vector<int> queue_;           // scratch of lower_to_reachable_ground
   std::vector<uint8_t> reached_;
-  std::vector<int> drops_;           // cells beyond a drop (max_step_m)
+  std::vector<std::pair<int, int>> drops_;  // (upper, lower) cells of a drop (max_step_m)
+  std::vector<int> own_count_;       // points in the cell itself ...
+  std::vector<float> own_low_;       // ... and the lowest of them
+  std::vector<float> levels_;        // scratch of lower_to_reachable_ground
   Eigen::Vector2d grid_centre_W_{0, 0};
   std::vector<Point> points_;
   bool started_ = false, moved_away_ = false;

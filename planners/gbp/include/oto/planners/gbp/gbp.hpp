@@ -30,6 +30,7 @@
 
 #include "oto/perception/graph_search.hpp"
 #include "oto/perception/occupancy_map.hpp"
+#include "oto/perception/refusal_memory.hpp"
 #include "oto/perception/traversability.hpp"
 #include "oto/planners/gbp/ground_graph.hpp"
 #include "oto/planners/planner.hpp"
@@ -42,6 +43,7 @@ class GbpPlanner : public Planner {
   struct Config {
     perception::OccupancyMap::Config map;
     perception::TraversabilityMap::Config traversability;
+    double refusal_memory_s = 0.0;  // ours, from TARE's planner section (perception::RefusalMemory)
     // Sensor range, vertical FoV and height: filled from the run's LiDAR
     // (see VolumetricGain::Config; the authors count gain out to 20 m on
     // coarse 0.8 m voxels, we to 7.5 m on the map's cells, for speed).
@@ -144,6 +146,7 @@ class GbpPlanner : public Planner {
   Config config_;
   perception::OccupancyMap map_;
   perception::TraversabilityMap trav_;
+  perception::RefusalMemory refusals_;
   perception::PathSearch search_;
   sampling::VolumetricGain gain_;
   std::mt19937_64 rng_;

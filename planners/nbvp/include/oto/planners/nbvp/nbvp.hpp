@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "oto/perception/occupancy_map.hpp"
+#include "oto/perception/refusal_memory.hpp"
 #include "oto/perception/traversability.hpp"
 #include "oto/planners/planner.hpp"
 #include "oto/planners/sampling/volumetric_gain.hpp"
@@ -42,6 +43,7 @@ class NbvpPlanner : public Planner {
   struct Config {
     perception::OccupancyMap::Config map;
     perception::TraversabilityMap::Config traversability;
+    double refusal_memory_s = 0.0;  // ours, from TARE's planner section (perception::RefusalMemory)
     // Sensor range, vertical FoV and height: the apps fill them from the
     // run's LiDAR as for the TARE planner (see VolumetricGain::Config).
     sampling::VolumetricGain::Config gain;
@@ -122,6 +124,7 @@ class NbvpPlanner : public Planner {
   Config config_;
   perception::OccupancyMap map_;
   perception::TraversabilityMap trav_;
+  perception::RefusalMemory refusals_;
   sampling::VolumetricGain gain_;
   std::mt19937_64 rng_;
   Eigen::AlignedBox3d scanned_W_;  // where scans have reached

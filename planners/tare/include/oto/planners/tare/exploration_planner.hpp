@@ -20,6 +20,7 @@
 #include "oto/perception/frontier.hpp"
 #include "oto/perception/graph_search.hpp"
 #include "oto/perception/occupancy_map.hpp"
+#include "oto/perception/refusal_memory.hpp"
 #include "oto/perception/roadmap.hpp"
 #include "oto/perception/traversability.hpp"
 #include "oto/planners/oto/oto_config.hpp"
@@ -180,16 +181,14 @@ class ExplorationPlanner : public Planner {
   std::optional<Eigen::Vector2d> lookahead_dir_;  // the bearing of the last waypoint, from where it was chosen
   // TARE's visited viewpoints (lookahead mode): 1 m columns (in 2 m layers)
   // within the visited radius of a position the robot's base has had. A
-  // viewpoint there is visited: what it sees counts as covered (its target
-  // cells are given up) and it is no longer a candidate.
+  // viewpoint there is visited: the surface it sees counts as covered (its
+  // target cells are given up) and it is no longer a candidate.
   std::unordered_set<int64_t> visited_columns_;
   static int64_t visited_key(const Eigen::Vector3d& p_W);
   void mark_visited(const std::vector<Eigen::Vector3d>& track_W);
   void drop_visited(LocalViewpoints& local);
   bool moving_forward_ = true;  // TARE: flips when the odometry's speed passes -/+0.1 m/s
-  std::deque<std::pair<double, Eigen::Vector3d>> refused_W_;  // (t, place) within refusal_memory_s
-  void note_refusals(double t_s);
-  static constexpr double kRefusalRadius_m = 0.25;
+  perception::RefusalMemory refusals_;
   std::optional<size_t> global_commit_;  // subspace being driven to in global mode
   double global_commit_time_s_ = 0.0;
 };
