@@ -118,9 +118,9 @@ void ExplorationPlanner::drop_visited(LocalViewpoints& local) {
   // worth nothing to the others this cycle (TARE's UpdateCoveredArea);
   // frontiers stay targets for the viewpoints not visited (its
   // GetUncoveredArea counts them for every unvisited candidate that sees
-  // them).
+  // them) unless visited_covers_frontiers.
   for (size_t t = 0; t < local.targets.size(); ++t) {
-    if (!seen[t] || local.targets[t].frontier) continue;
+    if (!seen[t] || (local.targets[t].frontier && !config_.lookahead.visited_covers_frontiers)) continue;
     for (size_t cell : local.targets[t].cells) coverage_.give_up(cell);
     local.targets[t].weight = 0;
   }

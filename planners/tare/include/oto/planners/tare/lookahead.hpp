@@ -33,6 +33,11 @@ struct LookaheadConfig {
   // A viewpoint the robot passes this close to counts as visited (TARE's
   // kNeighborRange; what it promised and did not deliver is given up).
   double visited_radius_m = 3.0;
+  // What a visited viewpoint sees counts as covered: the surface only (TARE:
+  // UpdateCoveredArea; frontiers stay targets of the viewpoints not visited)
+  // or, with this, the frontiers too (ours before; an unreachable frontier
+  // then stops attracting viewpoints once the robot has been near it).
+  bool visited_covers_frontiers = false;
   // What navigation is handed: waypoint (TARE: the waypoint alone, which the
   // local planner heads for in a straight line) or path (ours: the planner's
   // path to the lookahead, then the waypoint; the line to a lookahead beyond
@@ -46,6 +51,7 @@ struct LookaheadConfig {
     v("extend_distance_m", c.extend_distance_m);
     v("extend_distance_no_sight_m", c.extend_distance_no_sight_m);
     v("visited_radius_m", c.visited_radius_m);
+    v("visited_covers_frontiers", c.visited_covers_frontiers);
   }
   bool waypoint_mode() const { return motion_goal == "lookahead"; }
   void validate() const;  // throws std::invalid_argument naming the key
