@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "oto/core/config_check.hpp"
 
@@ -29,11 +28,7 @@ constexpr double kSideTolerance_m = 0.03;
 // The robot is within the gap once less than this before its centre.
 constexpr double kWithin_m = 0.3;
 
-}  // namespace
-
-namespace {
-
-// The narrowest gap at a sample of one segment of the way (from a along u),
+// The gap at a sample of one segment of the way (from a along u),
 // in the segment's frame; none if the nearest points either side are no
 // gap's sides.
 std::optional<Gap> gap_at(double t, const Eigen::Vector2d& a, const Eigen::Vector2d& u,
