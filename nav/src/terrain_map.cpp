@@ -70,30 +70,24 @@ void TerrainMap::insert(const Scan& scan, const Pose2_5& base_W) {
     const float h = s.p_W.z() - ground_z_[c];
     if (h >= 0.0f && h < config_.vehicle_height_m) points_.push_back({s.p_W, h});
   }
-  // Drops (max_step_m): one point of vehicle height on the border of the
-  // two cells (the edge lies there or beyond, in the lower cell), as for
-  // cells without ground.
-  for (const auto& [near, far] : drops_) {
-    const int half = config_.cells / 2;
-    const auto centre = [&](int c) {
-      return Eigen::Vector2d(grid_centre_W_ + config_.cell_m * Eigen::Vector2d(c % config_.cells - half, c / config_.cells - half));
-    };
-    const Eigen::Vector2d at = 0.5 * (centre(near) + centre(far));
-    points_.push_back({Eigen::Vector3f(static_cast<float>(at.x()), static_cast<float>(at.y()),
-                                       static_cast<float>(base_W.position_W.z())),
-                       static_cast<float>(config_.vehicle_height_m)});
-  }
-  if (config_.no_ground_is_obstacle && moved_away_) {
-    const int half = config_.cells / 2;
-    for (int iy = 0; iy < config_.cells; ++iy)
-      for (int ix = 0; ix < config_.cells; ++ix) {
-        if (counts_[iy * config_.cells + ix] >= config_.min_cell_points) continue;
-        const Eigen::Vector2d c = grid_centre_W_ + config_.cell_m * Eigen::Vector2d(ix - half, iy - half);
-        points_.push_back({Eigen::Vector3f(static_cast<float>(c.x()), static_cast<float>(c.y()),
-                                           static_cast<float>(base_W.position_W.z())),
-                           static_cast<float>(config_.vehicle_height_m)});
-      }
-  }
+  // Drops (max_step_m): an obstacle point on the border of the two cells
+  // (the edge lies there or beyond, in the lower cell).
+  const float base_z = static_cast<float>(base_W.position_W.z());
+  for (const auto& [near, far] : drops_) add_wall_point(0.5 * (cell_centre_W(near) + cell_centre_W(far)), base_z);
+  if (config_.no_ground_is_obstacle && moved_away_)
+    for (int c = 0; c < static_cast<int>(counts_.size()); ++c)
+      if (counts_[c] < config_.min_cell_points) add_wall_point(cell_centre_W(c), base_z);
+}
+
+Eigen::Vector2d TerrainMap::cell_centre_W(int c) const {
+  const int half = config_.cells / 2;
+  return grid_centre_W_ + config_.cell_m * Eigen::Vector2d(c % config_.cells - half, c / config_.cells - half);
+}
+
+// A point of vehicle height: an obstacle whatever the ground round it.
+void TerrainMap::add_wall_point(const Eigen::Vector2d& at_W, float z) {
+  points_.push_back({Eigen::Vector3f(static_cast<float>(at_W.x()), static_cast<float>(at_W.y()), z),
+                     static_cast<float>(config_.vehicle_height_m)});
 }
 
 void TerrainMap::thin_and_decay(const Pose2_5& base_W, double now_s) {
@@ -200,7 +194,6 @@ void TerrainMap::lower_to_reachable_ground(double base_z) {
   }
   for (int c = 0; c < static_cast<int>(counts_.size()); ++c)
     if (has_ground(c) && !reached_[c] && ground_z_[c] > bz + step) ground_z_[c] = bz;
-  drops_.clear();
   levels_.resize(counts_.size());
   for (int c = 0; c < static_cast<int>(counts_.size()); ++c) levels_[c] = own_count_[c] > 0 ? own_low_[c] : ground_z_[c];
   for (int c = 0; c < static_cast<int>(counts_.size()); ++c) {

@@ -100,6 +100,8 @@ class TerrainMap {
   void compute_ground(double sensor_z);
   void lower_to_reachable_ground(double base_z);
   int cell_index(const Eigen::Vector2d& p_W) const;  // -1 outside the grid
+  Eigen::Vector2d cell_centre_W(int cell) const;
+  void add_wall_point(const Eigen::Vector2d& at_W, float z);
 
   Config config_;
   std::vector<Stored> stored_;
