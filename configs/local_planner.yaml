@@ -17,6 +17,8 @@ planner:
   refusal_memory_s: 120          # ours: cells where motion was refused are closed this long
   lookahead:
     motion_goal: lookahead       # TARE release: GetLookAheadPoint / PublishWaypoint
+  viewpoints:
+    horizon_roll_fraction: 0.2   # TARE release: the viewpoint grid rolls by kRolloverStepsize = kNumber / 5
   selection:
     reuse_last_selected: true    # TARE release: SolveLocalCoverageProblem's reused_viewpoint_indices
   traversability:

@@ -11,6 +11,7 @@ planner:
     horizon_size_m: 48.0         # 40 x 40 viewpoints ...
     min_clearance_m: 0.6         # viewpoints keep 0.3 m beyond the body from obstacles
     lattice_resolution_m: 1.2    # ... at 1.2 m
+    horizon_roll_fraction: 0.0   # ours: centred on the robot each cycle; TARE's release: 0.2 (rolls 40 / 5 = 8 cells at a time)
   coverage:
     coverage_range_m: 12.0
   selection:

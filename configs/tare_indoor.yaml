@@ -11,6 +11,7 @@ planner:
     horizon_size_m: 30.0         # 50 x 50 viewpoints ...
     min_clearance_m: 0.6         # viewpoints keep 0.3 m beyond the body from obstacles
     lattice_resolution_m: 0.6    # ... at 0.6 m
+    horizon_roll_fraction: 0.0   # ours: centred on the robot each cycle; TARE's release: 0.2 (rolls 50 / 5 = 10 cells at a time)
   coverage:
     coverage_range_m: 7.5
   selection:

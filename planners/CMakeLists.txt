@@ -14,6 +14,7 @@ add_library(oto_tare
   tare/src/exploration_lookahead.cpp
   tare/src/strategies.cpp
   tare/src/frontier_inspection.cpp
+  tare/src/horizon_roll.cpp
   tare/src/lookahead.cpp
   tare/src/subspaces.cpp
   tare/src/surface_coverage.cpp

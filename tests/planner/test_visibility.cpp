@@ -13,6 +13,7 @@
 #include "oto/perception/graph_search.hpp"
 #include "oto/perception/line_of_sight.hpp"
 #include "oto/perception/traversability.hpp"
+#include "oto/planners/tare/horizon_roll.hpp"
 #include "oto/planners/tare/viewpoints.hpp"
 
 namespace oto::testing {
@@ -196,7 +197,7 @@ TEST(BlockedSightCache, ViewpointsEqualAFreshComputation) {
     const auto floor = trav.floor_near(base + Eigen::Vector3d(0, 0, 0.3), 1.0, 0.5);
     EXPECT_TRUE(floor.has_value());
     const DistanceField field(trav, *floor, 60.0);
-    return build_viewpoints(trav, coverage, {}, field, base, view, c);
+    return build_viewpoints(trav, coverage, {}, field, base, base.head<2>(), view, c);
   };
   auto same = [](const LocalViewpoints& a, const LocalViewpoints& b) {
     ASSERT_EQ(a.viewpoints.size(), b.viewpoints.size());
@@ -224,6 +225,66 @@ TEST(BlockedSightCache, ViewpointsEqualAFreshComputation) {
     const LocalViewpoints cached = build(&cache);
     same(cached, build(nullptr));
   }
+}
+
+// The release's roll: the grid moves in whole steps, the robot kept within
+// half a step of the centre, the steps counted from the start.
+TEST(HorizonRoll, RollsInWholeStepsFromTheStart) {
+  HorizonRoll follow(0.0, 1.2);
+  EXPECT_EQ(follow.centre_W({3.37, -2.01}), Eigen::Vector2d(3.37, -2.01));
+
+  HorizonRoll roll(9.6, 1.2);
+  const Eigen::Vector2d origin(10.8, -4.8);  // the lattice point nearest the start
+  EXPECT_TRUE(roll.centre_W({10.3, -4.9}).isApprox(origin));
+  EXPECT_TRUE(roll.centre_W({15.5, -9.5}).isApprox(origin));  // within half a step
+  EXPECT_TRUE(roll.centre_W({15.7, -4.8}).isApprox(origin + Eigen::Vector2d(9.6, 0)));
+  EXPECT_TRUE(roll.centre_W({15.5, -4.8}).isApprox(origin));  // back: memoryless, no drift
+  EXPECT_TRUE(roll.centre_W({40.8, -14.5}).isApprox(origin + Eigen::Vector2d(28.8, -9.6)));
+  EXPECT_THROW(HorizonRoll(-1.0, 1.2), std::invalid_argument);
+}
+
+TEST(HorizonRoll, StepIsAWholeNumberOfLatticeCells) {
+  ViewpointConfig v;
+  EXPECT_EQ(v.horizon_roll_step_m(), 0.0);
+  v.horizon_roll_fraction = 0.2;
+  v.horizon_size_m = 48.0, v.lattice_resolution_m = 1.2;  // 40 cells: the release's 40 / 5 = 8
+  EXPECT_NEAR(v.horizon_roll_step_m(), 9.6, 1e-9);
+  v.horizon_size_m = 16.0, v.lattice_resolution_m = 0.6;  // 27 cells: 5, rounded down
+  EXPECT_NEAR(v.horizon_roll_step_m(), 3.0, 1e-9);
+  v.horizon_roll_fraction = 0.6;
+  EXPECT_THROW(v.validate(), std::invalid_argument);
+}
+
+// With the horizon centred away from the robot, candidates and targets are
+// those of the horizon, not of a box round the robot.
+TEST(HorizonRoll, ViewpointsFollowTheHorizonCentre) {
+  PillarRoom room;
+  TraversabilityMap trav(room.map, TraversabilityMap::Config{});
+  SurfaceCoverage::Config cc;
+  cc.coverage_range_m = 12.0;
+  const SurfaceCoverage coverage(room.map, cc);
+  ViewpointConfig view;
+  view.horizon_size_m = 6.0;
+  const Eigen::Vector3d base(2, 5, 0);
+  const auto floor = trav.floor_near(base + Eigen::Vector3d(0, 0, 0.3), 1.0, 0.5);
+  ASSERT_TRUE(floor.has_value());
+  const DistanceField field(trav, *floor, 60.0);
+  const Eigen::Vector2d centre(4.4, 5.0);
+  const LocalViewpoints local = build_viewpoints(trav, coverage, {}, field, base, centre, view);
+  EXPECT_NEAR(local.horizon_W.center().x(), 4.4, 1e-9);
+  ASSERT_FALSE(local.lattice.empty());
+  double max_x = -1e9, min_x = 1e9;
+  for (const auto& node : local.lattice) {
+    max_x = std::max(max_x, node.base_W.x());
+    min_x = std::min(min_x, node.base_W.x());
+  }
+  EXPECT_GT(max_x, 6.5);  // beyond the robot's own box (2 +- 3 m)
+  EXPECT_GT(min_x, 1.0);  // and nothing behind the horizon's west edge
+  // Targets are cell centres of the cells the horizon's edge cuts: allow a cell.
+  const Eigen::Vector3d cell = Eigen::Vector3d::Constant(room.map.resolution_m());
+  const Eigen::AlignedBox3d window(local.horizon_W.min() - cell, local.horizon_W.max() + cell);
+  ASSERT_FALSE(local.targets.empty());
+  for (const auto& t : local.targets) EXPECT_TRUE(window.contains(t.position_W));
 }
 
 }  // namespace

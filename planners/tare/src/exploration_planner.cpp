@@ -58,6 +58,7 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
         a.max_kicks = config.local_tour_kicks;  // ten tours per cycle: keep each cheap
         return a;
       }()),
+      horizon_roll_(config.viewpoints.horizon_roll_step_m(), config.viewpoints.lattice_resolution_m),
       rng_(config.seed),
       inspection_(config.inspection),
       commitment_([&] {
@@ -260,7 +261,9 @@ bool ExplorationPlanner::ground_stage(Cycle& c, CycleReport& report) {
 
 void ExplorationPlanner::viewpoint_stage(Cycle& c, CycleReport& report) {
   const auto t0 = WallClock::now();
-  c.local = build_viewpoints(trav_, coverage_, frontiers_, *c.field, c.base_W, config_.viewpoints, &blocked_sight_);
+  const Eigen::Vector2d centre_W = horizon_roll_.centre_W(c.base_W.head<2>());
+  c.local = build_viewpoints(trav_, coverage_, frontiers_, *c.field, c.base_W, centre_W, config_.viewpoints,
+                             &blocked_sight_);
   if (config_.lookahead.waypoint_mode()) {
     mark_visited(c.track_W);
     drop_visited(c.local);

@@ -1,5 +1,6 @@
 #include "oto/planners/tare/viewpoints.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -15,11 +16,19 @@ void ViewpointConfig::validate() const {
     throw std::invalid_argument("lattice_resolution_m: must be in (0, horizon_size_m]");
   if (!(horizon_half_height_m > 0.0))
     throw std::invalid_argument("horizon_half_height_m: must be > 0");
+  if (!(horizon_roll_fraction >= 0.0 && horizon_roll_fraction <= 0.5))
+    throw std::invalid_argument("horizon_roll_fraction: must be in [0, 0.5]");
   if (!(vertical_fov_half_deg > 0.0 && vertical_fov_half_deg <= 90.0))
     throw std::invalid_argument("vertical_fov_half_deg: must be in (0, 90]");
   if (target_block_cells < 1) throw std::invalid_argument("target_block_cells: must be >= 1");
   if (!(min_clearance_m >= 0.0 && min_clearance_m <= 2.5))
     throw std::invalid_argument("min_clearance_m: must be in [0, 2.5]");
+}
+
+double ViewpointConfig::horizon_roll_step_m() const {
+  if (horizon_roll_fraction == 0.0) return 0.0;
+  const long cells = std::lround(horizon_size_m / lattice_resolution_m);
+  return std::max(1L, static_cast<long>(std::floor(cells * horizon_roll_fraction))) * lattice_resolution_m;
 }
 
 namespace {
@@ -58,13 +67,13 @@ namespace {
 // not drift with the robot; every reachable point joins out.lattice.
 std::vector<Viewpoint> lattice_candidates(const perception::TraversabilityMap& trav,
                                           const perception::DistanceField& robot_field,
-                                          const Eigen::Vector3d& robot_base_W, const ViewpointConfig& config,
+                                          const Eigen::Vector3d& robot_base_W,
+                                          const Eigen::Vector2d& centre_W, const ViewpointConfig& config,
                                           LocalViewpoints& out) {
   const double half = 0.5 * config.horizon_size_m;
   const double res = config.lattice_resolution_m;
   const int n = static_cast<int>(std::floor(half / res));
-  const double x0 = std::round(robot_base_W.x() / res) * res,
-               y0 = std::round(robot_base_W.y() / res) * res;
+  const double x0 = std::round(centre_W.x() / res) * res, y0 = std::round(centre_W.y() / res) * res;
   std::vector<Viewpoint> candidates;
   for (int j = -n; j <= n; ++j)
     for (int i = -n; i <= n; ++i) {
@@ -149,17 +158,20 @@ LocalViewpoints build_viewpoints(const perception::TraversabilityMap& trav,
                                  const SurfaceCoverage& coverage,
                                  const std::vector<size_t>& frontier_cells,
                                  const perception::DistanceField& robot_field,
-                                 const Eigen::Vector3d& robot_base_W, const ViewpointConfig& config,
+                                 const Eigen::Vector3d& robot_base_W,
+                                 const Eigen::Vector2d& horizon_centre_W, const ViewpointConfig& config,
                                  perception::BlockedSightCache* blocked) {
   config.validate();
   const perception::OccupancyMap& map = trav.map();
   LocalViewpoints out;
   const double half = 0.5 * config.horizon_size_m;
   const Eigen::Vector3d extent(half, half, config.horizon_half_height_m + 2.5);
-  out.horizon_W = Eigen::AlignedBox3d(robot_base_W - extent, robot_base_W + extent);
+  const Eigen::Vector3d centre_W(horizon_centre_W.x(), horizon_centre_W.y(), robot_base_W.z());
+  out.horizon_W = Eigen::AlignedBox3d(centre_W - extent, centre_W + extent);
   out.targets =
       collect_targets(map, coverage, frontier_cells, out.horizon_W, config.target_block_cells);
-  std::vector<Viewpoint> candidates = lattice_candidates(trav, robot_field, robot_base_W, config, out);
+  std::vector<Viewpoint> candidates =
+      lattice_candidates(trav, robot_field, robot_base_W, horizon_centre_W, config, out);
   out.num_candidates = candidates.size();
   add_visible_targets(map, coverage, config, out.targets, blocked, candidates);
   for (auto& v : candidates)

@@ -17,6 +17,7 @@
 #include "oto/core/pose.hpp"
 #include "oto/core/scan.hpp"
 #include "oto/perception/blocked_sight_cache.hpp"
+#include "oto/planners/tare/horizon_roll.hpp"
 #include "oto/perception/frontier.hpp"
 #include "oto/perception/graph_search.hpp"
 #include "oto/perception/occupancy_map.hpp"
@@ -169,6 +170,7 @@ class ExplorationPlanner : public Planner {
   atsp::AtspSolver solver_;
   atsp::AtspSolver local_solver_;
   perception::BlockedSightCache blocked_sight_;  // across cycles; exact (see its header)
+  HorizonRoll horizon_roll_;
   std::mt19937_64 rng_;
   static constexpr int kGiveUpCycles = 3;
   std::unordered_map<size_t, int> seen_from_robot_;  // target cell -> cycles seen from the robot

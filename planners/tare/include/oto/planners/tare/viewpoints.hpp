@@ -17,6 +17,10 @@ struct ViewpointConfig {
   double horizon_size_m = 30.0;  // local horizon edge (TARE indoor: 50 x 0.6 m)
   double lattice_resolution_m = 0.6;
   double horizon_half_height_m = 2.0;  // candidate floors within ±this of the robot's base
+  // 0: the horizon is centred on the robot every cycle (ours). TARE's grid
+  // rolls in steps of a fifth of its size (kRolloverStepsize = kNumber / 5):
+  // 0.2. The step is rounded down to whole lattice cells.
+  double horizon_roll_fraction = 0.0;
   double sensor_height_m = 0.75;
   double vertical_fov_half_deg = 15.0;
   double min_range_m = 0.5;
@@ -27,11 +31,14 @@ struct ViewpointConfig {
     v("horizon_size_m", c.horizon_size_m);
     v("lattice_resolution_m", c.lattice_resolution_m);
     v("horizon_half_height_m", c.horizon_half_height_m);
+    v("horizon_roll_fraction", c.horizon_roll_fraction);
     v("min_range_m", c.min_range_m);
     v("target_block_cells", c.target_block_cells);
     v("min_clearance_m", c.min_clearance_m);
   }
   void validate() const;
+  // The roll step in metres (whole lattice cells; 0 = centred on the robot).
+  double horizon_roll_step_m() const;
 };
 
 struct Viewpoint {
@@ -61,7 +68,8 @@ struct LocalViewpoints {
   size_t num_candidates = 0;          // reachable lattice candidates before the gain filter
 };
 
-// Builds the candidates around robot_base_W. robot_field: distances from the
+// Builds the candidates in the horizon centred at horizon_centre_W (x, y;
+// the height is the robot's), for the robot at robot_base_W. robot_field: distances from the
 // robot's floor cell (bounded), used for reachability and c_l. blocked, if
 // given, carries the blocked sight lines from cycle to cycle (one cache per
 // map and config); the result is the same with or without it.
@@ -69,7 +77,8 @@ LocalViewpoints build_viewpoints(const perception::TraversabilityMap& trav,
                                  const SurfaceCoverage& coverage,
                                  const std::vector<size_t>& frontier_cells,
                                  const perception::DistanceField& robot_field,
-                                 const Eigen::Vector3d& robot_base_W, const ViewpointConfig& config,
+                                 const Eigen::Vector3d& robot_base_W,
+                                 const Eigen::Vector2d& horizon_centre_W, const ViewpointConfig& config,
                                  perception::BlockedSightCache* blocked = nullptr);
 
 // Whether a target at p_W is seen from a sensor at eye_W (range, FoV, LoS).
