@@ -1,6 +1,8 @@
 # Navigation as on the paper's robot (issue 28, not yet the default): CMU's
 # terrain analysis, local planner and path follower drive the robot; TARE and
-# OTO hand over TARE's released lookahead waypoint. The planner's
+# OTO hand over TARE's released lookahead waypoint, GBP and NBVP their
+# paths as their releases execute them (GBP the whole path, planning again
+# once it is driven; NBVP the best branch's first edge). The planner's
 # traversability then lets doors the body fits through with 5 cm each side
 # pass wherever its 0.3 m grid falls, and closes places where navigation
 # reports refused motion; the robot drives through narrow doors on their
@@ -21,6 +23,10 @@ planner:
     horizon_roll_fraction: 0.2   # TARE release: the viewpoint grid rolls by kRolloverStepsize = kNumber / 5
   selection:
     reuse_last_selected: true    # TARE release: SolveLocalCoverageProblem's reused_viewpoint_indices
+  gbp:
+    replan_remaining_m: 0.0      # [gbp] pci_general, planner_trigger_lead_time 0: the next plan once the path is done
+  nbvp:
+    execute_length_m: 1.0        # [nbvp] exploration.cpp: only the best branch's first edge is sent
   traversability:
     safety_margin_m: 0.05        # ours: a 0.75 m door holds the 0.6 m body with 7.5 cm each side
     subcell_search_m: 0.15       # ours: clearance searched within the cell (half a 0.3 m cell)

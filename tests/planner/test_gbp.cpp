@@ -381,6 +381,33 @@ TEST(Gbp, FullyKnownRoomIsDone) {
   EXPECT_GT(planner.local_graph().size(), 100);  // it did look
 }
 
+// Without a lead (the release's planner_trigger_lead_time 0) the next plan
+// waits until navigation reports arriving at this path's end; an arrival
+// reported away from the end (an earlier goal's) does not count.
+TEST(Gbp, WithoutLeadTheNextPlanWaitsForArrival) {
+  Corridor c(-40.0, 0.0);
+  c.config.replan_remaining_m = 0.0;
+  GbpPlanner planner(c.config, at(0));
+  c.map_into(planner);
+  const Path path = planner.plan(at(0), 0.0).path;
+  ASSERT_GE(path.waypoints_W.size(), 2u);
+  const Eigen::Vector3d end = path.waypoints_W.back();
+  ASSERT_GT(end.x(), 2.0);
+  const Eigen::Vector3d middle(0.5 * end.x(), end.y(), end.z());
+  const Eigen::Vector3d near_end = end - Eigen::Vector3d(0.4, 0, 0);
+  auto plan_with = [&](const Eigen::Vector3d& robot_W, bool reached, double t_s) {
+    planners::NavFeedback f;
+    f.goal_active = !reached;
+    f.goal_reached = reached;
+    planner.on_navigation(f);
+    return planner.plan(Pose2_5{robot_W, 0.0}, t_s).path;
+  };
+  EXPECT_TRUE(plan_with(middle, false, 1.0).empty());    // driving it
+  EXPECT_TRUE(plan_with(middle, true, 2.0).empty());     // an arrival elsewhere
+  EXPECT_TRUE(plan_with(near_end, false, 3.0).empty());  // there, but not reported
+  EXPECT_FALSE(plan_with(near_end, true, 4.0).empty());  // done: the next plan
+}
+
 TEST(Gbp, SameSeedSamePlan) {
   const Corridor c(-10.0, 0.0);
   auto run = [&](uint64_t seed) {

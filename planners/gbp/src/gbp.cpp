@@ -29,6 +29,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kResample_m = 0.5;         // path sampling for the direction distance
 constexpr double kFrontierReached_m = 1.0;  // a frontier the robot stands on is explored
 constexpr double kOffPath_m = 2.0;          // farther from its path, the robot replans
+constexpr double kArrived_m = 1.0;          // navigation's goal tolerance (0.5 m) and a cell of slack
 constexpr double kMinSpeed_mps = 1.0;       // a path is given length / this + 10 s to be driven
 constexpr size_t kReconnectStride = 5;      // a grid route joins the graph every this many cells
 
@@ -372,8 +373,12 @@ Path GbpPlanner::improved_path(const std::vector<Eigen::Vector3d>& points_W) {
 
 bool GbpPlanner::following(const Pose2_5& robot, double t_s) const {
   if (current_.waypoints_W.size() < 2 || t_s > current_deadline_s_) return false;
+  // Navigation dropped the path.
+  if (navigation().goal_unreachable) return false;
   const PathProjection at = project_on_path(current_, robot.position_W);
   if (at.offset_m > kOffPath_m || at.remaining_m <= config_.replan_remaining_m) return false;
+  // Navigation reports arriving at this path's end (not at an earlier one's).
+  if (navigation().goal_reached && at.remaining_m <= kArrived_m) return false;
   // The path was checked on the map it was planned on; what the robot has
   // seen since may block it (obstacles unseen then counted as free).
   const auto& w = current_.waypoints_W;

@@ -70,7 +70,9 @@ class GbpPlanner : public Planner {
     // (TARE's keypose spacing, roadmap.hpp).
     double trajectory_spacing_m = 1.5;
     // Ours: the next plan is made this far before the end of the current
-    // path (the vehicle keeps moving), or when the robot left it.
+    // path (the vehicle keeps moving), or when the robot left it. The
+    // release (pci_general, planner_trigger_lead_time 0): once navigation
+    // has finished the path, which 0 gives.
     double replan_remaining_m = 2.0;
     // Ours: unknown cells the gain model sees from where the robot stands
     // but its scans leave unknown this many cycles stop counting (see

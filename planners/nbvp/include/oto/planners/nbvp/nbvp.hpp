@@ -68,7 +68,7 @@ class NbvpPlanner : public Planner {
     // an unlucky tree at the cost of two idle seconds.
     int done_after_cycles = 3;
     // How much of the best branch is driven before the next cycle (the
-    // paper: its first edge). A planning period at 2 m/s plus the braking
+    // paper and the release, exploration.cpp: its first edge, max_edge_m). A planning period at 2 m/s plus the braking
     // distance at 2.5 m/s² (0.8 m): the next plan arrives before the vehicle
     // slows down for the end of this one.
     double execute_length_m = 3.0;
