@@ -19,6 +19,7 @@ planner:
   refusal_memory_s: 120          # ours: cells where motion was refused are closed this long
   lookahead:
     motion_goal: lookahead       # TARE release: GetLookAheadPoint / PublishWaypoint
+    use_momentum: true           # TARE release: kUseMomentum (indoor and garage configs); the header's default
   viewpoints:
     horizon_roll_fraction: 0.2   # TARE release: the viewpoint grid rolls by kRolloverStepsize = kNumber / 5
   selection:

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "oto/planners/tare/lookahead.hpp"
+#include "oto/planners/tare/momentum.hpp"
 
 namespace oto::planners::tare {
 namespace {
@@ -137,6 +138,57 @@ TEST(Lookahead, APathWithNoPointPastTheRobotGivesNoWaypoint) {
   const LookaheadPath here = line(1, 0, 1);
   EXPECT_FALSE(la.choose(input(&here)));
   EXPECT_FALSE(la.choose(input(nullptr)));
+}
+
+// Relocating (no viewpoint either way): the way to the nearer global
+// viewpoint, unless momentum (or relocate_aligned) keeps the direction.
+TEST(Lookahead, RelocatesToTheNearerGlobalViewpointUnlessMomentumIsOn) {
+  LookaheadPath ahead = line(1, 0, 8), behind = line(-1, 0, 3);  // 14 m and 4 m to their global viewpoints
+  ahead.ends_at_global = behind.ends_at_global = true;
+  {
+    Lookahead la(LookaheadConfig{});
+    const auto r = la.choose(input(&ahead, &behind));
+    ASSERT_TRUE(r);
+    EXPECT_LT(r->lookahead_W.x(), 0.0);  // against the motion, to the nearer one
+  }
+  {
+    Lookahead la(LookaheadConfig{});
+    auto in = input(&ahead, &behind);
+    in.momentum = true;
+    EXPECT_GT(la.choose(in)->lookahead_W.x(), 0.0);
+  }
+  {
+    LookaheadConfig config;
+    config.relocate_aligned = true;
+    Lookahead la(config);
+    EXPECT_GT(la.choose(input(&ahead, &behind))->lookahead_W.x(), 0.0);
+  }
+  {
+    LookaheadPath open = line(-1, 0, 3);  // leads to no global viewpoint
+    Lookahead la(LookaheadConfig{});
+    EXPECT_GT(la.choose(input(&ahead, &open))->lookahead_W.x(), 0.0);
+  }
+}
+
+// TARE's direction-change count: on after more than 6 reversals, off after
+// more than 5 motions the same way; motions of 0.5 m or less do not count.
+TEST(Momentum, ReversalsTurnItOnAndSteadyMotionOff) {
+  Momentum m(Momentum::Config{});
+  double x = 0.0;
+  m.update({x, 0, 0});
+  for (int reversal = 0; reversal <= 6; ++reversal) {
+    EXPECT_FALSE(m.active()) << reversal;
+    for (int step = 0; step < 3; ++step) m.update({x += (reversal % 2 ? -2.0 : 2.0), 0, 0});
+  }
+  // Six reversals so far (the first motion reversed nothing), the last +x.
+  EXPECT_FALSE(m.active());
+  m.update({x -= 2.0, 0, 0});  // the seventh
+  EXPECT_TRUE(m.active());
+  m.update({x -= 0.3, 0, 0});  // too short to count
+  for (int step = 0; step < 5; ++step) m.update({x -= 2.0, 0, 0});
+  EXPECT_TRUE(m.active());
+  m.update({x -= 2.0, 0, 0});  // the sixth the same way
+  EXPECT_FALSE(m.active());
 }
 
 TEST(Lookahead, ConfigErrorsNameTheKey) {

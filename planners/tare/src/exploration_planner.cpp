@@ -69,6 +69,7 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
         return k;
       }()),
       lookahead_(config.lookahead),
+      momentum_({config.lookahead.direction_change_count_thr, config.lookahead.direction_no_change_count_thr}),
       refusals_(config.refusal_memory_s) {
   if (config_.oto.any() && !strategies_.for_oto_parts)
     throw std::invalid_argument("oto: OTO's parts are switched on: build the planner with planners::oto::make_planner");
@@ -211,6 +212,7 @@ bool ExplorationPlanner::run_cycle(const Pose2_5& robot, Cycle& c, CycleReport& 
   // Where the robot went since the last plan, for arrival at a viewpoint.
   c.track_W.swap(track_since_plan_W_);
   c.track_W.push_back(c.base_W);
+  if (config_.lookahead.waypoint_mode()) momentum_.update(c.base_W);
   c.eye_W = c.base_W + Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m);
   frontier_stage(c, report);
   if (!ground_stage(c, report)) return false;
@@ -511,9 +513,18 @@ void ExplorationPlanner::drive_global(Cycle& c, CycleReport& report) {
   if (routed) {
     report.mode = "global";
     if (config_.lookahead.waypoint_mode()) {
-      const LookaheadPath along = lookahead_path(report.path.waypoints_W);
+      // TARE's global path is a loop through the robot: backward along it
+      // leads to the tour's last subspace.
+      LookaheadPath along = lookahead_path(report.path.waypoints_W), back;
+      along.ends_at_global = true;
       report.path = Path{};
-      set_lookahead(c, &along, nullptr, report);
+      if (c.global_entry && c.global_entry != global_goal)
+        if (const auto entry = subspaces_.goal(*c.global_entry))
+          if (const auto path = path_through({c.start_cell, *entry})) {
+            back = lookahead_path(path->waypoints_W);
+            back.ends_at_global = true;
+          }
+      set_lookahead(c, &along, back.points_W.empty() ? nullptr : &back, report);
     }
   } else if (!subspaces_.exploring().empty()) {
     // Goals found unreachable this cycle are marked; try the rest next cycle.

@@ -1,6 +1,7 @@
 #include "oto/planners/tare/lookahead.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace oto::planners::tare {
@@ -14,6 +15,9 @@ void LookaheadConfig::validate() const {
   if (!(extend_distance_m > 0)) throw std::invalid_argument("extend_distance_m: must be > 0");
   if (!(extend_distance_no_sight_m > 0)) throw std::invalid_argument("extend_distance_no_sight_m: must be > 0");
   if (!(visited_radius_m > 0)) throw std::invalid_argument("visited_radius_m: must be > 0");
+  if (direction_change_count_thr < 0) throw std::invalid_argument("direction_change_count_thr: must be >= 0");
+  if (direction_no_change_count_thr < 0)
+    throw std::invalid_argument("direction_no_change_count_thr: must be >= 0");
 }
 
 bool LookaheadPath::has_viewpoint() const {
@@ -47,6 +51,14 @@ double alignment(const std::optional<Eigen::Vector3d>& p_W, const Eigen::Vector3
   return d.norm() > 0 ? motion_dir.dot(d.normalized()) : 0.0;
 }
 
+// Length along a path to its global viewpoint, infinity if it has none.
+double to_global_m(const LookaheadPath* path) {
+  if (!path || !path->ends_at_global) return std::numeric_limits<double>::infinity();
+  double length = 0.0;
+  for (size_t i = 1; i < path->points_W.size(); ++i) length += (path->points_W[i] - path->points_W[i - 1]).norm();
+  return length;
+}
+
 }  // namespace
 
 bool Lookahead::ahead_and_far(const Eigen::Vector3d& p_W, const Eigen::Vector3d& robot_W,
@@ -70,8 +82,13 @@ std::optional<Lookahead::Result> Lookahead::choose(const Input& in) {
 
   Result r;
   if (!fwd_views && !bwd_views) {
-    // Relocating along the global path: the way that lines up better.
-    r.lookahead_W = (fwd && (!bwd || fwd_score >= bwd_score)) ? *fwd : *bwd;
+    // Relocating along the global path: with momentum (or relocate_aligned)
+    // the way that lines up better, else the way to the nearer global
+    // viewpoint (the better aligned when neither leads to one).
+    const double fwd_m = to_global_m(in.forward), bwd_m = to_global_m(in.backward);
+    bool forward = fwd && (!bwd || fwd_score >= bwd_score);
+    if (!in.momentum && !config_.relocate_aligned && fwd && bwd && fwd_m != bwd_m) forward = fwd_m < bwd_m;
+    r.lookahead_W = forward ? *fwd : *bwd;
   } else if (previous_ && ahead_and_far(*previous_, in.robot_W, in.motion_dir) && in.in_horizon(*previous_)) {
     r.lookahead_W = *previous_;
     r.kept_previous = true;

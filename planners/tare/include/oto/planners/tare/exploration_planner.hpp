@@ -18,6 +18,7 @@
 #include "oto/core/scan.hpp"
 #include "oto/perception/blocked_sight_cache.hpp"
 #include "oto/planners/tare/horizon_roll.hpp"
+#include "oto/planners/tare/momentum.hpp"
 #include "oto/perception/frontier.hpp"
 #include "oto/perception/graph_search.hpp"
 #include "oto/perception/occupancy_map.hpp"
@@ -180,6 +181,7 @@ class ExplorationPlanner : public Planner {
   ViewpointCommitment commitment_;  // the local tour's first viewpoint being driven to
   std::vector<Eigen::Vector3d> track_since_plan_W_;  // base positions at the scans since the last plan
   Lookahead lookahead_;
+  Momentum momentum_;  // lookahead mode: TARE's direction-change count
   std::optional<Eigen::Vector2d> lookahead_dir_;  // the bearing of the last waypoint, from where it was chosen
   // TARE's visited viewpoints (lookahead mode): 1 m columns (in 2 m layers)
   // within the visited radius of a position the robot's base has had. A

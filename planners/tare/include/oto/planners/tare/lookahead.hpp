@@ -44,6 +44,14 @@ struct LookaheadConfig {
   // a door the body fits through with centimetres to spare may cross the
   // door at an angle no local path can take, and the path leads through it).
   std::string hand_over = "waypoint";
+  // Relocating (no viewpoint either way round): TARE takes the way with the
+  // nearer global viewpoint, or while its momentum is on (momentum.hpp) the
+  // way that keeps the direction. relocate_aligned: ours before, always the
+  // way that keeps the direction.
+  bool use_momentum = true;  // kUseMomentum (TARE's indoor and garage configs)
+  int direction_change_count_thr = 6;
+  int direction_no_change_count_thr = 5;
+  bool relocate_aligned = false;
   static void fields(auto& v, auto& c) {
     v("motion_goal", c.motion_goal);
     v("hand_over", c.hand_over);
@@ -52,6 +60,10 @@ struct LookaheadConfig {
     v("extend_distance_no_sight_m", c.extend_distance_no_sight_m);
     v("visited_radius_m", c.visited_radius_m);
     v("visited_covers_frontiers", c.visited_covers_frontiers);
+    v("use_momentum", c.use_momentum);
+    v("direction_change_count_thr", c.direction_change_count_thr);
+    v("direction_no_change_count_thr", c.direction_no_change_count_thr);
+    v("relocate_aligned", c.relocate_aligned);
   }
   bool waypoint_mode() const { return motion_goal == "lookahead"; }
   void validate() const;  // throws std::invalid_argument naming the key
@@ -61,6 +73,7 @@ struct LookaheadConfig {
 struct LookaheadPath {
   std::vector<Eigen::Vector3d> points_W;
   std::vector<char> viewpoint;  // same size as points_W
+  bool ends_at_global = false;  // its last point is a global viewpoint (a subspace's goal)
   void append(const Eigen::Vector3d& p_W, bool is_viewpoint) {
     points_W.push_back(p_W);
     viewpoint.push_back(is_viewpoint ? 1 : 0);
@@ -77,6 +90,7 @@ class Lookahead {
     const LookaheadPath* backward = nullptr; // the tour's other way round, if it is a loop
     std::function<bool(const Eigen::Vector3d&)> in_sight;    // from the robot
     std::function<bool(const Eigen::Vector3d&)> in_horizon;  // the local horizon
+    bool momentum = false;  // TARE's momentum is on (momentum.hpp)
   };
   struct Result {
     Eigen::Vector3d lookahead_W;
