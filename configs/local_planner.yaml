@@ -31,4 +31,5 @@ planner:
   traversability:
     safety_margin_m: 0.05        # ours: a 0.75 m door holds the 0.6 m body with 7.5 cm each side
     subcell_search_m: 0.15       # ours: clearance searched within the cell (half a 0.3 m cell)
+    return_noise_m: 0.024        # ours: 3 sigma of the simulated VLP-16's 8 mm range noise (configs/sim_cmu.yaml)
     support_under_obstacles: true  # ours: a door's jambs stand in its cells' neighbours

@@ -22,6 +22,7 @@ void TraversabilityMap::Config::validate() const {
   // invalidates (within the comfort clearance of the centre).
   if (!(subcell_search_m >= 0.0 && subcell_search_m <= comfort_margin_m - safety_margin_m))
     throw std::invalid_argument("subcell_search_m: must be in [0, comfort_margin_m - safety_margin_m]");
+  if (!(return_noise_m >= 0.0 && return_noise_m <= 0.1)) throw std::invalid_argument("return_noise_m: must be in [0, 0.1]");
 }
 
 TraversabilityMap::TraversabilityMap(const OccupancyMap& map, const Config& config)
@@ -273,6 +274,14 @@ double TraversabilityMap::centre_clearance(int64_t x0, int64_t y0, int64_t z0, c
   return nearest;
 }
 
+Eigen::AlignedBox2d TraversabilityMap::without_noise(const Eigen::AlignedBox2d& extent) const {
+  // Shrunk on each side, to no less than its middle along each axis.
+  const Eigen::Vector2d mid = extent.center();
+  const Eigen::Vector2d lo = extent.min().array() + config_.return_noise_m;
+  const Eigen::Vector2d hi = extent.max().array() - config_.return_noise_m;
+  return Eigen::AlignedBox2d(lo.cwiseMin(mid), hi.cwiseMax(mid));
+}
+
 double TraversabilityMap::searched_clearance(int64_t x0, int64_t y0, int64_t z0, const Eigen::Vector2d& centre) const {
   // Every obstacle within the comfort clearance of the centre (disk_), as
   // the extent of its cell's returns.
@@ -282,7 +291,7 @@ double TraversabilityMap::searched_clearance(int64_t x0, int64_t y0, int64_t z0,
     for (int dz = 1 + config_.max_step_cells; dz <= body_cells_; ++dz) {
       const int64_t x = x0 + d[0], y = y0 + d[1], z = z0 + dz;
       if (map_.state_local(x, y, z) == CellState::kOccupied)
-        obstacles.push_back(map_.hits_extent_W(g.index_of_local(x, y, z)));
+        obstacles.push_back(without_noise(map_.hits_extent_W(g.index_of_local(x, y, z))));
     }
   const auto clearance_at = [&](const Eigen::Vector2d& p) {
     double nearest = comfort_m_;
@@ -291,14 +300,22 @@ double TraversabilityMap::searched_clearance(int64_t x0, int64_t y0, int64_t z0,
   };
   const double at_centre = clearance_at(centre);
   if (at_centre >= clearance_m_) return at_centre;
-  constexpr double kStep_m = 0.05;
-  const int n = static_cast<int>(std::floor(config_.subcell_search_m / kStep_m + 1e-9));
+  // The best point of a 5 cm lattice within subcell_search_m, then of a
+  // 1 cm one round it: a door's middle lies anywhere between lattice points.
   double best = 0.0;
-  for (int iy = -n; iy <= n; ++iy)
-    for (int ix = -n; ix <= n; ++ix) {
-      const Eigen::Vector2d offset = kStep_m * Eigen::Vector2d(ix, iy);
-      if (offset.norm() <= config_.subcell_search_m + 1e-9) best = std::max(best, clearance_at(centre + offset));
-    }
+  Eigen::Vector2d best_offset = Eigen::Vector2d::Zero();
+  const auto search = [&](const Eigen::Vector2d& around, double step_m, int n) {
+    for (int iy = -n; iy <= n; ++iy)
+      for (int ix = -n; ix <= n; ++ix) {
+        const Eigen::Vector2d offset = around + step_m * Eigen::Vector2d(ix, iy);
+        if (offset.norm() > config_.subcell_search_m + 1e-9) continue;
+        const double c = clearance_at(centre + offset);
+        if (c > best) best = c, best_offset = offset;
+      }
+  };
+  constexpr double kStep_m = 0.05, kFineStep_m = 0.01;
+  search(Eigen::Vector2d::Zero(), kStep_m, static_cast<int>(std::floor(config_.subcell_search_m / kStep_m + 1e-9)));
+  if (best < clearance_m_ && best > 0.0) search(best_offset, kFineStep_m, 4);
   return best >= clearance_m_ ? best : 0.0;
 }
 

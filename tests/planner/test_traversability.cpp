@@ -247,16 +247,26 @@ TEST(Traversability, NoStairsOntoACrateThroughAStepTooHigh) {
 
 // A room split by a 0.2 m wall at x = 5 with one door, scanned from both
 // sides and from the doorway; whether the two halves connect.
-bool door_connects(double door_y0, double width_m, const TraversabilityMap::Config& config) {
+// shorten_m: every return moved this much towards the sensor (range noise
+// at its worst, the same for every ray).
+bool door_connects(double door_y0, double width_m, const TraversabilityMap::Config& config, double shorten_m = 0.0) {
   testing::AnalyticWorld w;
   w.add_room(0, 0, 10, 6, 3.0);
   w.boxes.emplace_back(Eigen::Vector3d(4.9, 0, 0), Eigen::Vector3d(5.1, door_y0, 3.0));
   w.boxes.emplace_back(Eigen::Vector3d(4.9, door_y0 + width_m, 0), Eigen::Vector3d(5.1, 6, 3.0));
   OccupancyMap map(room_map_config());
   const double door_mid = door_y0 + 0.5 * width_m;
+  auto scan = [&](const Eigen::Vector3d& origin) {
+    Scan s = testing::lidar_scan(w, origin);
+    for (auto& p : s.points_W) {
+      const Eigen::Vector3f ray = p - origin.cast<float>();
+      p -= static_cast<float>(shorten_m) * ray.normalized();
+    }
+    return s;
+  };
   for (double x : {1.5, 3.0, 4.3, 5.7, 7.0, 8.5})
-    for (double y : {1.0, door_mid, 5.0}) map.insert(testing::lidar_scan(w, {x, y, 0.75}));
-  map.insert(testing::lidar_scan(w, {5.0, door_mid, 0.75}));
+    for (double y : {1.0, door_mid, 5.0}) map.insert(scan({x, y, 0.75}));
+  map.insert(scan({5.0, door_mid, 0.75}));
   const TraversabilityMap trav(map, config);
   const auto a = trav.floor_near({2.0, 3.0, 0.3}, 1.0, 0.0);
   const auto b = trav.floor_near({8.0, 3.0, 0.3}, 1.0, 0.0);
@@ -280,6 +290,32 @@ TEST(Traversability, ADoorTheBodyFitsThroughIsPassableWhereverTheGridFalls) {
     EXPECT_FALSE(door_connects(y0, 0.60, doors)) << "0.60 m door from y = " << y0;
     EXPECT_FALSE(door_connects(y0, 0.76, TraversabilityMap::Config{})) << "defaults, 0.76 m door from y = " << y0;
   }
+}
+
+// The door's middle between points of the 5 cm search lattice: a 0.72 m
+// door (6 cm to spare) is found open by the 1 cm refinement wherever it falls.
+TEST(Traversability, ADoorWithLittleToSpareIsFoundBetweenTheSearchLattice) {
+  TraversabilityMap::Config doors;
+  doors.safety_margin_m = 0.05;
+  doors.subcell_search_m = 0.15;
+  doors.support_under_obstacles = true;
+  for (double y0 = 2.50; y0 < 2.60; y0 += 0.01) EXPECT_TRUE(door_connects(y0, 0.72, doors)) << y0;
+}
+
+// Range noise widens the jambs' extents into a door: returns 3 cm short close
+// a 0.75 m door (0.69 m left, under the 0.70 m the body and margins need)
+// unless return_noise_m takes it off again; a 0.6 m gap stays closed.
+TEST(Traversability, ReturnNoiseAllowanceKeepsANoisyDoorOpen) {
+  TraversabilityMap::Config doors;
+  doors.safety_margin_m = 0.05;
+  doors.subcell_search_m = 0.15;
+  doors.support_under_obstacles = true;
+  EXPECT_FALSE(door_connects(2.55, 0.75, doors, 0.03));
+  doors.return_noise_m = 0.03;
+  EXPECT_TRUE(door_connects(2.55, 0.75, doors, 0.03));
+  EXPECT_FALSE(door_connects(2.55, 0.60, doors, 0.03));
+  doors.return_noise_m = 0.2;
+  EXPECT_THROW(doors.validate(), std::invalid_argument);
 }
 
 // Invalidating only what the changed cells can reach must give the answers

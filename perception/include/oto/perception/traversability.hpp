@@ -49,7 +49,7 @@ class TraversabilityMap {
     bool support_under_obstacles = false;
     // A cell whose centre lies closer to an obstacle than the hard clearance
     // is still traversable if a point within this distance of its centre
-    // (a 5 cm lattice) keeps the clearance: a 0.75 m door holds the 0.6 m
+    // (a 5 cm lattice, the best point then refined to 1 cm) keeps the clearance: a 0.75 m door holds the 0.6 m
     // body with 7.5 cm each side, but the nearest cell centre of a 0.3 m grid
     // can lie 0.15 m off the door's middle. Obstacles are then the extents
     // of their cells' returns, not the first return (which may lie anywhere
@@ -57,6 +57,12 @@ class TraversabilityMap {
     // through cell centres, so this needs navigation that finds its own way
     // (the local planner), not a follower of the path.
     double subcell_search_m = 0.0;
+    // With subcell_search_m: how far a return may lie beyond the surface it
+    // hit (the sensor's range noise bound, e.g. 3 sigma). Each return widens
+    // its cell's extent, so over many scans the extent grows by the noise's
+    // extremes and a door with centimetres to spare closes; extents are
+    // taken this much smaller on each side. 0: as returned.
+    double return_noise_m = 0.0;
     // The keys a config file sets (see oto/sim/yaml_fields.hpp).
     static void fields(auto& v, auto& c) {
       v("safety_margin_m", c.safety_margin_m);
@@ -65,6 +71,7 @@ class TraversabilityMap {
       v("max_step_cells", c.max_step_cells);
       v("floor_fill_m", c.floor_fill_m);
       v("subcell_search_m", c.subcell_search_m);
+      v("return_noise_m", c.return_noise_m);
       v("support_under_obstacles", c.support_under_obstacles);
     }
     void validate() const;
@@ -139,6 +146,7 @@ class TraversabilityMap {
   // the obstacle cells' returns, else the best of a point within
   // subcell_search_m of it; 0 if none keeps the hard clearance.
   double searched_clearance(int64_t x, int64_t y, int64_t z, const Eigen::Vector2d& centre) const;
+  Eigen::AlignedBox2d without_noise(const Eigen::AlignedBox2d& extent) const;  // return_noise_m off each side
   bool supported(size_t cell) const;
   bool compute_floor(size_t cell) const;
   uint8_t cached(size_t cell) const {
