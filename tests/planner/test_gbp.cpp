@@ -21,6 +21,7 @@
 #include "oto/perception/roadmap.hpp"
 #include "oto/planners/gbp/gbp.hpp"
 #include "oto/planners/sampling/ground_edges.hpp"
+#include "oto/planners/sampling/ground_path.hpp"
 
 namespace oto::testing {
 namespace {
@@ -406,6 +407,26 @@ TEST(Gbp, WithoutLeadTheNextPlanWaitsForArrival) {
   EXPECT_TRUE(plan_with(middle, true, 2.0).empty());     // an arrival elsewhere
   EXPECT_TRUE(plan_with(near_end, false, 3.0).empty());  // there, but not reported
   EXPECT_FALSE(plan_with(near_end, true, 4.0).empty());  // done: the next plan
+}
+
+// Navigation gave the path up (no progress): the place a metre ahead of the
+// robot on it is closed to the planner for refusal_memory_s (ours).
+TEST(Gbp, AnUnreachablePathClosesThePlaceAheadOfTheRobot) {
+  Corridor c(-40.0, 0.0);
+  c.config.refusal_memory_s = 120.0;
+  GbpPlanner planner(c.config, at(0));
+  c.map_into(planner);
+  const Path path = planner.plan(at(0), 0.0).path;
+  ASSERT_GE(path.waypoints_W.size(), 2u);
+  const Eigen::Vector3d ahead = planners::sampling::point_ahead(path, at(0).position_W, 1.0);
+  const auto cell = planner.traversability().floor_near(ahead + Eigen::Vector3d(0, 0, 0.2), 1.0, 0.0);
+  ASSERT_TRUE(cell && planner.traversability().is_traversable(*cell));
+  planners::NavFeedback f;
+  f.goal_unreachable = true;
+  planner.on_navigation(f);
+  const Path next = planner.plan(at(0), 11.0).path;
+  EXPECT_FALSE(planner.traversability().is_traversable(*cell));
+  for (const Eigen::Vector3d& p : next.waypoints_W) EXPECT_GT((p - ahead).head<2>().norm(), 0.1);
 }
 
 TEST(Gbp, SameSeedSamePlan) {

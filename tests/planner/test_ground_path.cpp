@@ -107,6 +107,16 @@ TEST(StartAtRobot, UnchangedWhereTheRobotHasNoFloorOrThePathIsAPoint) {
 // The roadmap of a drive round the crate room: distances to a few targets
 // from a search that stops once they are final equal the full search's, bit
 // for bit, and an unreachable or repeated target changes nothing.
+// An L-shaped path: the point ahead is measured along it from the robot's
+// nearest point, round the corner, and stops at the end.
+TEST(PointAhead, WalksAlongThePathFromTheNearestPoint) {
+  Path path;
+  path.waypoints_W = {{0, 0, 0}, {4, 0, 0}, {4, 3, 0}};
+  EXPECT_TRUE(planners::sampling::point_ahead(path, {1.0, 0.4, 0}, 1.0).isApprox(Eigen::Vector3d(2, 0, 0)));
+  EXPECT_TRUE(planners::sampling::point_ahead(path, {3.5, -0.2, 0}, 1.5).isApprox(Eigen::Vector3d(4, 1, 0)));
+  EXPECT_TRUE(planners::sampling::point_ahead(path, {4.2, 2.5, 0}, 1.0).isApprox(Eigen::Vector3d(4, 3, 0)));
+}
+
 TEST(Roadmap, DistancesToTargetsEqualTheFullSearchs) {
   const CrateRoom room;
   Roadmap roadmap(Roadmap::Config{});

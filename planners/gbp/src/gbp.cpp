@@ -403,7 +403,10 @@ PlanResult GbpPlanner::plan(const Pose2_5& robot, double t_s) {
   const auto t_start = Clock::now();
   PlanResult result;
   trav_.refresh();
-  refusals_.update(navigation().refusals_W, t_s, trav_);
+  std::vector<Eigen::Vector3d> refused = navigation().refusals_W;
+  if (navigation().goal_unreachable && current_.waypoints_W.size() >= 2)
+    refused.push_back(sampling::point_ahead(current_, robot.position_W, sampling::kUnreachedAhead_m));
+  refusals_.update(refused, t_s, trav_);
   gain_cache_.clear();
   auto finish = [&](PlanResult& r) -> PlanResult& {
     r.set("frontier_cells", static_cast<double>(frontiers_.size()));

@@ -167,7 +167,10 @@ PlanResult NbvpPlanner::plan(const Pose2_5& robot, double t_s) {
   const auto t_start = Clock::now();
   PlanResult result;
   trav_.refresh();
-  refusals_.update(navigation().refusals_W, t_s, trav_);
+  std::vector<Eigen::Vector3d> refused = navigation().refusals_W;
+  if (navigation().goal_unreachable && sent_.waypoints_W.size() >= 2)
+    refused.push_back(sampling::point_ahead(sent_, robot.position_W, sampling::kUnreachedAhead_m));
+  refusals_.update(refused, t_s, trav_);
   best_branch_.clear();
   const auto root = trav_.floor_near(robot.position_W + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0);
   if (!root) {
@@ -183,6 +186,7 @@ PlanResult NbvpPlanner::plan(const Pose2_5& robot, double t_s) {
   idle_cycles_ = gain_found() ? 0 : idle_cycles_ + 1;
   if (gain_found()) {
     result.path = start_at_robot(trav_, robot.position_W, execute(best));
+    sent_ = result.path;
     result.set("selected", static_cast<double>(best_branch_.size() - 1));
     result.set("tour_gain", tree_[best].value);
     result.set("target_weight", tree_[best].gain_m3);

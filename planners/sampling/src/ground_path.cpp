@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 #include "oto/perception/path_smoothing.hpp"
@@ -119,6 +120,29 @@ PolylinePrefix polyline_prefix(const std::vector<Eigen::Vector3d>& points_W, dou
   }
   out.next = points_W.size();
   return out;
+}
+
+Eigen::Vector3d point_ahead(const Path& path, const Eigen::Vector3d& robot_W, double ahead_m) {
+  const auto& w = path.waypoints_W;
+  if (w.size() < 2) return w.empty() ? robot_W : w.front();
+  size_t seg = 1;
+  double best = std::numeric_limits<double>::infinity(), best_t = 0.0;
+  for (size_t k = 1; k < w.size(); ++k) {
+    const Eigen::Vector2d a = w[k - 1].head<2>(), b = w[k].head<2>(), q = robot_W.head<2>();
+    const double len2 = (b - a).squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((q - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
+    const double d = (a + t * (b - a) - q).norm();
+    if (d < best) best = d, seg = k, best_t = t;
+  }
+  Eigen::Vector3d from = w[seg - 1] + best_t * (w[seg] - w[seg - 1]);
+  double left = ahead_m;
+  for (size_t k = seg; k < w.size(); ++k) {
+    const double len = (w[k] - from).norm();
+    if (len >= left) return from + left / len * (w[k] - from);
+    left -= len;
+    from = w[k];
+  }
+  return w.back();
 }
 
 }  // namespace oto::planners::sampling

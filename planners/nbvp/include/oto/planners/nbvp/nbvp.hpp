@@ -125,6 +125,7 @@ class NbvpPlanner : public Planner {
   perception::OccupancyMap map_;
   perception::TraversabilityMap trav_;
   perception::RefusalMemory refusals_;
+  Path sent_;  // the last path sent (where navigation may give up)
   sampling::VolumetricGain gain_;
   std::mt19937_64 rng_;
   Eigen::AlignedBox3d scanned_W_;  // where scans have reached

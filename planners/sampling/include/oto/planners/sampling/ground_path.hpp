@@ -38,4 +38,13 @@ struct PolylinePrefix {
 };
 PolylinePrefix polyline_prefix(const std::vector<Eigen::Vector3d>& points_W, double length_m);
 
+// The point ahead_m along path from its point nearest robot_W (in the
+// plane), or its end. Ours: where navigation gave a path up for lack of
+// progress, the place just ahead of the robot on it is remembered as a
+// refused step (perception::RefusalMemory), else the planner, whose map
+// holds a kerb or a step its cells smooth over for floor, sends the same
+// path again until the run's no-progress rule ends it.
+Eigen::Vector3d point_ahead(const Path& path, const Eigen::Vector3d& robot_W, double ahead_m);
+constexpr double kUnreachedAhead_m = 1.0;
+
 }  // namespace oto::planners::sampling
