@@ -172,6 +172,17 @@ std::optional<Path> ExplorationPlanner::escape_path(const Eigen::Vector3d& robot
   return std::nullopt;
 }
 
+bool ExplorationPlanner::escape_pocket(const Cycle& c, CycleReport& report) {
+  if (c.field->num_reached() >= kMainGroundCells) return false;
+  auto out = escape_path(c.base_W);
+  if (!out || out->waypoints_W.size() < 2) return false;
+  commitment_.reset();
+  global_commit_.reset();
+  report.path = std::move(*out);
+  report.mode = "escape";
+  return true;
+}
+
 std::optional<Path> ExplorationPlanner::path_through(const std::vector<size_t>& floor_cells) {
   Path path;
   for (size_t k = 1; k < floor_cells.size(); ++k) {
@@ -502,6 +513,9 @@ void ExplorationPlanner::drive_global(Cycle& c, CycleReport& report) {
       report.path = *path;
       routed = true;
     } else {
+      // From a pocket (the map closed a narrow door the robot stands in)
+      // no goal is reachable: the way out first, nothing marked unreachable.
+      if (escape_pocket(c, report)) return;
       subspaces_.mark_unreachable(*global_goal);
       global_goal.reset();
       const auto left = subspaces_.exploring();

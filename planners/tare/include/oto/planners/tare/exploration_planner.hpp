@@ -154,6 +154,9 @@ class ExplorationPlanner : public Planner {
   // obstacles it drove between: cars of a parking bay): a way out to the
   // main ground with the bare footprint clearance, if there is one.
   std::optional<Path> escape_path(const Eigen::Vector3d& robot_W);
+  // No goal reachable from a component smaller than the main ground: the
+  // way out as this cycle's path (true), if there is one.
+  bool escape_pocket(const Cycle& c, CycleReport& report);
   Path smooth(const std::vector<size_t>& cells) const;
 
   ExplorationConfig config_;
