@@ -15,6 +15,7 @@ navigation:
     max_step_m: 0.15             # ours (CMU: none): ground only where reached in steps of 0.15 m; higher edges are walls or drops
   gap_approach:
     approach_m: 1.0              # ours (CMU: none): doors narrower than 1.125 m are driven through on their axis
+    min_width_m: 0.72            # ours: ... if at least the doors the planner opens (0.6 m body + 2 x 0.05 m + 2 cm)
 planner:
   refusal_memory_s: 120          # ours: cells where motion was refused are closed this long
   lookahead:
@@ -28,8 +29,9 @@ planner:
     replan_remaining_m: 0.0      # [gbp] pci_general, planner_trigger_lead_time 0: the next plan once the path is done
   nbvp:
     execute_length_m: 1.0        # [nbvp] exploration.cpp: only the best branch's first edge is sent
+  map:
+    extent_step_back_returns: 9  # ours: obstacle extents that do not grow with range noise (doors stay open)
   traversability:
     safety_margin_m: 0.05        # ours: a 0.75 m door holds the 0.6 m body with 7.5 cm each side
     subcell_search_m: 0.15       # ours: clearance searched within the cell (half a 0.3 m cell)
-    return_noise_m: 0.024        # ours: 3 sigma of the simulated VLP-16's 8 mm range noise (configs/sim_cmu.yaml)
     support_under_obstacles: true  # ours: a door's jambs stand in its cells' neighbours

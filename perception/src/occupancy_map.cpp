@@ -108,6 +108,8 @@ void OccupancyMap::Config::validate() const {
   if (!(max_range_m > 0.0)) throw std::invalid_argument("max_range_m: must be > 0");
   if (!(prob_hit > 0.5 && prob_hit < 1.0)) throw std::invalid_argument("prob_hit: must be in (0.5, 1)");
   if (!(prob_miss > 0.0 && prob_miss < 0.5)) throw std::invalid_argument("prob_miss: must be in (0, 0.5)");
+  if (extent_step_back_returns < 0 || extent_step_back_returns > 15)
+    throw std::invalid_argument("extent_step_back_returns: must be in [0, 15]");
   if (bounds_W.isEmpty() || (bounds_W.sizes().array() <= 0).any())
     throw std::invalid_argument("bounds_W: must be a non-empty box");
   const Eigen::Vector3d cells = bounds_W.sizes() / resolution_m;
@@ -150,6 +152,7 @@ OccupancyMap::OccupancyMap(const Config& config)
   hit_.assign(grid_.size(), 0);
   hit_offset_.assign(grid_.size(), {128, 128, 128});
   hit_extent_.assign(grid_.size(), {255, 0, 255, 0});
+  if (config_.extent_step_back_returns > 0) extent_votes_.assign(grid_.size(), 0);
   log_odds_.assign(grid_.size(), kNoNode);
   scratch_ = std::make_unique<InsertScratch>();
   scratch_->stamp.assign(grid_.size(), 0);
@@ -170,6 +173,42 @@ Eigen::AlignedBox2d OccupancyMap::hits_extent_W(size_t index) const {
   const Eigen::Vector2d low = center_W(index).head<2>() - 0.5 * config_.resolution_m * Eigen::Vector2d::Ones();
   const double unit = config_.resolution_m / 255.0;
   return Eigen::AlignedBox2d(low + unit * Eigen::Vector2d(e[0], e[2]), low + unit * Eigen::Vector2d(e[1], e[3]));
+}
+
+bool OccupancyMap::track_extent(size_t index, uint8_t ux, uint8_t uy) {
+  auto& e = hit_extent_[index];
+  if (e[0] > e[1] || config_.extent_step_back_returns == 0) {
+    if (e[0] <= e[1] && ux >= e[0] && ux <= e[1] && uy >= e[2] && uy <= e[3]) return false;
+    e = {std::min(e[0], ux), std::max(e[1], ux), std::min(e[2], uy), std::max(e[3], uy)};
+    return true;
+  }
+  // Edge k of the extent: e[k], the low (k even) or high edge of its axis.
+  const int band = static_cast<int>(std::lround(0.03 / config_.resolution_m * 255.0));
+  uint16_t& votes = extent_votes_[index];
+  bool changed = false;
+  for (int k = 0; k < 4; ++k) {
+    const int u = k < 2 ? ux : uy;
+    const bool high = k % 2 == 1;
+    const int beyond = high ? u - e[k] : e[k] - u;  // > 0: the return lies outside the edge
+    const int shift = 4 * k;
+    int count = (votes >> shift) & 0xF;
+    if (beyond > 0) {
+      const int step = std::max(1, beyond / 4);
+      e[k] = static_cast<uint8_t>(high ? e[k] + step : e[k] - step);
+      count = 0;
+      changed = true;
+    } else if (beyond >= -band && ++count >= config_.extent_step_back_returns) {
+      // Back by one unit, never past the opposite edge.
+      const int other = e[k ^ 1];
+      if (high ? e[k] > other : e[k] < other) {
+        e[k] = static_cast<uint8_t>(high ? e[k] - 1 : e[k] + 1);
+        changed = true;
+      }
+      count = 0;
+    }
+    votes = static_cast<uint16_t>((votes & ~(0xF << shift)) | (count << shift));
+  }
+  return changed;
 }
 
 OccupancyMap::~OccupancyMap() = default;
@@ -235,13 +274,10 @@ const std::vector<size_t>& OccupancyMap::insert(const Scan& scan) {
     if (!idx) continue;
     const Eigen::Vector3d frac = (p_W.cast<double>() - center_W(*idx)) / config_.resolution_m;
     const auto unit = [&](int a) { return static_cast<uint8_t>(std::lround(std::clamp(frac[a] + 0.5, 0.0, 1.0) * 255.0)); };
-    auto& e = hit_extent_[*idx];
-    const uint8_t ux = unit(0), uy = unit(1);
-    if (ux < e[0] || ux > e[1] || uy < e[2] || uy > e[3]) {
-      // Reported only for cells that stay occupied (a new one is a state change).
-      if (cells_[*idx] == kOccupied && e[0] <= e[1]) extent_changed_.push_back(*idx);
-      e = {std::min(e[0], ux), std::max(e[1], ux), std::min(e[2], uy), std::max(e[3], uy)};
-    }
+    // Reported only for cells that stay occupied (a new one is a state change).
+    const bool had_extent = hit_extent_[*idx][0] <= hit_extent_[*idx][1];
+    if (track_extent(*idx, unit(0), unit(1)) && cells_[*idx] == kOccupied && had_extent)
+      extent_changed_.push_back(*idx);
     if (hit_[*idx]) continue;
     hit_[*idx] = 1;
     for (int a = 0; a < 3; ++a) hit_offset_[*idx][a] = unit(a);

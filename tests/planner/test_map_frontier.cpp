@@ -4,6 +4,7 @@
 #include <octomap/OcTree.h>
 
 #include <filesystem>
+#include <random>
 
 #include "analytic_scans.hpp"
 #include "modules.hpp"
@@ -128,6 +129,39 @@ TEST(OccupancyMap, LogOddsMatchOctomapsOwnInsertion) {
 
 std::vector<size_t> frontiers(const OccupancyMap& map) {
   return FullFrontierDetector().detect(map, kBounds);
+}
+
+// A jamb's face at x = 1.5 seen by thousands of returns with 8 mm of range
+// noise along x: the extremes put the cell's extent about 3 sigma past the
+// face and on as returns come; with extent_step_back_returns it settles
+// near 1.3 sigma past it (the 90 % point of the returns near the edge).
+TEST(OccupancyMap, StepBackExtentsDoNotGrowWithTheNumberOfNoisyReturns) {
+  auto edge_after = [](int votes, int scans) {
+    OccupancyMap::Config c = map_config(kBounds);
+    c.extent_step_back_returns = votes;
+    OccupancyMap map(c);
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> noise(0.0, 0.008);
+    std::uniform_real_distribution<double> along(1.38, 1.47);  // the jamb's end face, in y
+    for (int k = 0; k < scans; ++k) {
+      Scan s;
+      s.origin_W = Eigen::Vector3d(3.0, 1.4, 0.75);
+      s.max_range_m = 15.0;
+      for (int i = 0; i < 20; ++i)
+        s.points_W.push_back(Eigen::Vector3f(static_cast<float>(1.44 + noise(rng)), static_cast<float>(along(rng)), 0.75f));
+      map.insert(s);
+    }
+    const auto cell = map.index_W({1.44, 1.42, 0.75});
+    return map.hits_extent_W(*cell).max().x() - 1.44;
+  };
+  const double extremes = edge_after(0, 500), settled = edge_after(9, 500), early = edge_after(9, 50);
+  EXPECT_GT(extremes, 2.8 * 0.008);
+  EXPECT_LT(settled, 2.0 * 0.008);
+  EXPECT_GT(settled, 0.5 * 0.008);
+  EXPECT_LT(std::abs(settled - early), 0.5 * 0.008);  // settled, not growing
+  OccupancyMap::Config bad = map_config(kBounds);
+  bad.extent_step_back_returns = 16;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
 
 TEST(Frontier, ClosedRoomHasNone) {

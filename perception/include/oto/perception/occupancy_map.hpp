@@ -51,11 +51,21 @@ class OccupancyMap {
     // middle of a cell layer instead of on a cell boundary, where range
     // noise would split the floor over two layers. See z_shift_for_ground().
     double z_shift_m = 0.0;
+    // How a cell's returns' extent (hits_extent_W) follows them. 0: their
+    // extremes, which grow with the number of returns as range noise adds
+    // outliers (a door with centimetres to spare closes as the robot looks
+    // at it). n > 0 (ours, at most 15): an edge moves out by a quarter of
+    // the way to a return beyond it (at least a unit) and back by one unit
+    // after n returns just inside it (within 3 cm) with none beyond; it
+    // settles where about 1 in n + 1 of the returns near it lie beyond,
+    // about 1.3 sigma of the noise past a face for n = 9, however many.
+    int extent_step_back_returns = 0;
     // The keys a config file sets (oto/sim/yaml_fields.hpp).
     static void fields(auto& v, auto& c) {
       v("resolution_m", c.resolution_m);
       v("prob_hit", c.prob_hit);
       v("prob_miss", c.prob_miss);
+      v("extent_step_back_returns", c.extent_step_back_returns);
     }
     void validate() const;  // throws std::invalid_argument naming the field
   };
@@ -74,8 +84,8 @@ class OccupancyMap {
   // everything a query of the dense grid can see change.
   const std::vector<size_t>& last_changes() const { return changed_; }
   const std::vector<size_t>& surface_changes() const { return surface_changed_; }
-  // The cells whose hits' extent (hits_extent_W) the last insert grew while
-  // they were occupied before and after.
+  // The cells whose hits' extent (hits_extent_W) the last insert changed
+  // while they were occupied before and after.
   const std::vector<size_t>& extent_changes() const { return extent_changed_; }
   // The part of last_changes() that became or stopped being occupied (the
   // rest went between unknown and free).
@@ -147,6 +157,8 @@ class OccupancyMap {
   std::vector<uint8_t> hit_;    // 1 once a return landed in the cell
   std::vector<std::array<uint8_t, 3>> hit_offset_;  // first return within the cell, 1/255ths
   std::vector<std::array<uint8_t, 4>> hit_extent_;  // x min, x max, y min, y max of the returns, 1/255ths
+  std::vector<uint16_t> extent_votes_;  // extent_step_back_returns: 4 bits per edge, returns just inside it
+  bool track_extent(size_t index, uint8_t ux, uint8_t uy);  // true if the extent changed
   std::vector<size_t> extent_changed_;
   std::vector<size_t> changed_;
   std::vector<size_t> surface_changed_;
