@@ -66,34 +66,6 @@ double dtw_per_point(const std::vector<Eigen::Vector2d>& a, const std::vector<Ei
   return prev[m] / static_cast<double>(std::max(n, m));
 }
 
-// The point of the path nearest p (in the plane): how far p is from it, the
-// length from it to the path's end, and where it is (on the segment ending
-// at waypoint `next`).
-struct PathProjection {
-  double offset_m = kInf;
-  double remaining_m = 0.0;
-  size_t next = 0;
-  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();
-};
-
-PathProjection project_on_path(const Path& path, const Eigen::Vector3d& p) {
-  const auto& w = path.waypoints_W;
-  PathProjection best;
-  for (size_t k = 1; k < w.size(); ++k) {
-    const Eigen::Vector2d a = w[k - 1].head<2>(), b = w[k].head<2>(), q = p.head<2>();
-    const double len = (b - a).norm();
-    const double t = len > 0.0 ? std::clamp((q - a).dot(b - a) / (len * len), 0.0, 1.0) : 0.0;
-    const double d = (a + t * (b - a) - q).norm();
-    if (d >= best.offset_m) continue;
-    best.offset_m = d;
-    best.next = k;
-    best.point_W = w[k - 1] + t * (w[k] - w[k - 1]);
-    best.remaining_m = (1.0 - t) * len;
-    for (size_t j = k + 1; j < w.size(); ++j) best.remaining_m += (w[j] - w[j - 1]).norm();
-  }
-  return best;
-}
-
 }  // namespace
 
 void GbpPlanner::Config::validate() const {
@@ -375,7 +347,7 @@ bool GbpPlanner::following(const Pose2_5& robot, double t_s) const {
   if (current_.waypoints_W.size() < 2 || t_s > current_deadline_s_) return false;
   // Navigation dropped the path.
   if (navigation().goal_unreachable) return false;
-  const PathProjection at = project_on_path(current_, robot.position_W);
+  const sampling::PathProjection at = sampling::project_on_path(current_, robot.position_W);
   if (at.offset_m > kOffPath_m || at.remaining_m <= config_.replan_remaining_m) return false;
   // Navigation reports arriving at this path's end (not at an earlier one's).
   if (navigation().goal_reached && at.remaining_m <= kArrived_m) return false;
@@ -403,10 +375,9 @@ PlanResult GbpPlanner::plan(const Pose2_5& robot, double t_s) {
   const auto t_start = Clock::now();
   PlanResult result;
   trav_.refresh();
-  std::vector<Eigen::Vector3d> refused = navigation().refusals_W;
-  if (navigation().goal_unreachable && current_.waypoints_W.size() >= 2)
-    refused.push_back(sampling::point_ahead(current_, robot.position_W, sampling::kUnreachedAhead_m));
-  refusals_.update(refused, t_s, trav_);
+  refusals_.update(sampling::refused_places(navigation().refusals_W, navigation().goal_unreachable, current_,
+                                            robot.position_W),
+                   t_s, trav_);
   gain_cache_.clear();
   auto finish = [&](PlanResult& r) -> PlanResult& {
     r.set("frontier_cells", static_cast<double>(frontiers_.size()));

@@ -167,10 +167,9 @@ PlanResult NbvpPlanner::plan(const Pose2_5& robot, double t_s) {
   const auto t_start = Clock::now();
   PlanResult result;
   trav_.refresh();
-  std::vector<Eigen::Vector3d> refused = navigation().refusals_W;
-  if (navigation().goal_unreachable && sent_.waypoints_W.size() >= 2)
-    refused.push_back(sampling::point_ahead(sent_, robot.position_W, sampling::kUnreachedAhead_m));
-  refusals_.update(refused, t_s, trav_);
+  refusals_.update(
+      sampling::refused_places(navigation().refusals_W, navigation().goal_unreachable, sent_, robot.position_W), t_s,
+      trav_);
   best_branch_.clear();
   const auto root = trav_.floor_near(robot.position_W + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0);
   if (!root) {
