@@ -191,6 +191,27 @@ TEST(Momentum, ReversalsTurnItOnAndSteadyMotionOff) {
   EXPECT_FALSE(m.active());
 }
 
+// A robot turning round every ten cycles (2 m each, 20 m legs) never shows
+// the release's count six reversals in a row; counted over 4 m motions,
+// five motions per leg, it does after seven turns.
+TEST(Momentum, CountedOverLegsItCatchesASlowShuttle) {
+  Momentum per_cycle(Momentum::Config{});
+  Momentum::Config legs;
+  legs.sample_every_m = 4.0;
+  Momentum per_leg(legs);
+  double x = 0.0;
+  int turn_when_on = -1;
+  for (int turn = 0; turn < 10; ++turn)
+    for (int step = 0; step < 10; ++step) {
+      x += turn % 2 ? -2.0 : 2.0;
+      per_cycle.update({x, 0, 0});
+      per_leg.update({x, 0, 0});
+      EXPECT_FALSE(per_cycle.active());
+      if (per_leg.active() && turn_when_on < 0) turn_when_on = turn;
+    }
+  EXPECT_EQ(turn_when_on, 7);
+}
+
 TEST(Lookahead, ConfigErrorsNameTheKey) {
   LookaheadConfig c;
   c.motion_goal = "teleport";

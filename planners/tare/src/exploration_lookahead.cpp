@@ -164,7 +164,7 @@ void ExplorationPlanner::set_lookahead(const Cycle& c, const LookaheadPath* forw
   in.in_sight = [&trav = trav_, from_W](const Eigen::Vector3d& p) { return straight_traversable(trav, from_W, p); };
   const Eigen::AlignedBox3d& h = c.local.horizon_W;
   in.in_horizon = [&](const Eigen::Vector3d& p) { return h.contains(p); };
-  in.momentum = config_.lookahead.use_momentum && momentum_.active();
+  in.momentum = config_.lookahead.use_momentum && (momentum_.active() || leg_momentum_.active());
   if (const auto r = lookahead_.choose(in)) {
     report.waypoint_W = r->waypoint_W;
     if (config_.lookahead.hand_over == "path") report.path = path_to_waypoint(c, r->lookahead_W, r->waypoint_W);

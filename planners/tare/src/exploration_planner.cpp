@@ -70,6 +70,8 @@ ExplorationPlanner::ExplorationPlanner(const ExplorationConfig& config, const Po
       }()),
       lookahead_(config.lookahead),
       momentum_({config.lookahead.direction_change_count_thr, config.lookahead.direction_no_change_count_thr}),
+      leg_momentum_({config.lookahead.direction_change_count_thr, config.lookahead.direction_no_change_count_thr,
+                     Momentum::Config{}.min_motion_m, config.lookahead.momentum_leg_m}),
       refusals_(config.refusal_memory_s) {
   if (config_.oto.any() && !strategies_.for_oto_parts)
     throw std::invalid_argument("oto: OTO's parts are switched on: build the planner with planners::oto::make_planner");
@@ -223,7 +225,10 @@ bool ExplorationPlanner::run_cycle(const Pose2_5& robot, Cycle& c, CycleReport& 
   // Where the robot went since the last plan, for arrival at a viewpoint.
   c.track_W.swap(track_since_plan_W_);
   c.track_W.push_back(c.base_W);
-  if (config_.lookahead.waypoint_mode()) momentum_.update(c.base_W);
+  if (config_.lookahead.waypoint_mode()) {
+    momentum_.update(c.base_W);
+    if (config_.lookahead.momentum_leg_m > 0.0) leg_momentum_.update(c.base_W);
+  }
   c.eye_W = c.base_W + Eigen::Vector3d(0, 0, config_.viewpoints.sensor_height_m);
   frontier_stage(c, report);
   if (!ground_stage(c, report)) return false;

@@ -18,6 +18,7 @@ void LookaheadConfig::validate() const {
   if (direction_change_count_thr < 0) throw std::invalid_argument("direction_change_count_thr: must be >= 0");
   if (direction_no_change_count_thr < 0)
     throw std::invalid_argument("direction_no_change_count_thr: must be >= 0");
+  if (!(momentum_leg_m >= 0.0)) throw std::invalid_argument("momentum_leg_m: must be >= 0 (0: off)");
 }
 
 bool LookaheadPath::has_viewpoint() const {

@@ -5,6 +5,7 @@ namespace oto::planners::tare {
 void Momentum::update(const Eigen::Vector3d& robot_W) {
   if (!last_W_) last_W_ = robot_W;  // the release starts from the first position
   const Eigen::Vector3d motion = robot_W - *last_W_;
+  if (config_.sample_every_m > 0.0 && motion.norm() < config_.sample_every_m) return;
   last_W_ = robot_W;
   if (motion.norm() <= config_.min_motion_m) return;
   if (direction_.dot(motion) < 0) {

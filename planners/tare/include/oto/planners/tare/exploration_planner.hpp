@@ -184,7 +184,8 @@ class ExplorationPlanner : public Planner {
   ViewpointCommitment commitment_;  // the local tour's first viewpoint being driven to
   std::vector<Eigen::Vector3d> track_since_plan_W_;  // base positions at the scans since the last plan
   Lookahead lookahead_;
-  Momentum momentum_;  // lookahead mode: TARE's direction-change count
+  Momentum momentum_;      // lookahead mode: TARE's direction-change count
+  Momentum leg_momentum_;  // the same over motions of lookahead.momentum_leg_m (ours)
   std::optional<Eigen::Vector2d> lookahead_dir_;  // the bearing of the last waypoint, from where it was chosen
   // TARE's visited viewpoints (lookahead mode): 1 m columns (in 2 m layers)
   // within the visited radius of a position the robot's base has had. A

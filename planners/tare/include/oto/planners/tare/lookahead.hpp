@@ -51,6 +51,9 @@ struct LookaheadConfig {
   bool use_momentum = true;  // kUseMomentum (TARE's indoor and garage configs)
   int direction_change_count_thr = 6;
   int direction_no_change_count_thr = 5;
+  // Ours, 0 = off: a second count of the same kind over motions of at least
+  // this length (Momentum::Config::sample_every_m); either turns momentum on.
+  double momentum_leg_m = 0.0;
   bool relocate_aligned = false;
   static void fields(auto& v, auto& c) {
     v("motion_goal", c.motion_goal);
@@ -63,6 +66,7 @@ struct LookaheadConfig {
     v("use_momentum", c.use_momentum);
     v("direction_change_count_thr", c.direction_change_count_thr);
     v("direction_no_change_count_thr", c.direction_no_change_count_thr);
+    v("momentum_leg_m", c.momentum_leg_m);
     v("relocate_aligned", c.relocate_aligned);
   }
   bool waypoint_mode() const { return motion_goal == "lookahead"; }

@@ -6,6 +6,11 @@
 // the same way between them, turn momentum on; more than
 // no_change_count_thr motions without a reversal turn it off. While it is on,
 // a robot relocating along the global path keeps its direction (Lookahead).
+//
+// Counted once per cycle, it sees only a robot that turns round within a few
+// cycles. With sample_every_m > 0 (ours) the same counts are kept over
+// motions of at least that length, whatever the cycles: a robot shuttling
+// along a 20 m stretch, turning round every ten cycles, is caught too.
 
 #include <Eigen/Core>
 #include <optional>
@@ -18,6 +23,7 @@ class Momentum {
     int change_count_thr = 6;     // kDirectionChangeCounterThr (TARE's indoor and garage configs)
     int no_change_count_thr = 5;  // kDirectionNoChangeCounterThr
     double min_motion_m = 0.5;    // shorter motions are not counted
+    double sample_every_m = 0.0;  // > 0: a motion is measured from the last counted position, once this long
   };
   explicit Momentum(const Config& config) : config_(config) {}
 
