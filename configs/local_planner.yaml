@@ -36,3 +36,4 @@ planner:
     safety_margin_m: 0.05        # ours: a 0.75 m door holds the 0.6 m body with 7.5 cm each side
     subcell_search_m: 0.15       # ours: clearance searched within the cell (half a 0.3 m cell)
     support_under_obstacles: true  # ours: a door's jambs stand in its cells' neighbours
+    unseen_supports: true        # ours: unseen floor beyond a door supports its cells

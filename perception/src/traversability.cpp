@@ -208,6 +208,17 @@ double TraversabilityMap::clearance_m(size_t cell) const {
 }
 
 
+bool TraversabilityMap::unseen_column(int64_t x, int64_t y, int64_t z) const {
+  // No free space seen from a step below the level to a step above it: the
+  // floor there may have been hit (a return at a door's far corner) but what
+  // stands on it is unknown.
+  for (int dz = -config_.max_step_cells; dz <= config_.max_step_cells + 1; ++dz) {
+    const CellState s = map_.state_local(x, y, z + dz);
+    if (s == CellState::kFree || (dz > 0 && s != CellState::kUnknown)) return false;
+  }
+  return true;
+}
+
 bool TraversabilityMap::supported(size_t cell) const {
   // The footprint must stand on floor all round, not on the top of a wall:
   // every 8-neighbour has floor at the same height or a step up or down
@@ -219,7 +230,7 @@ bool TraversabilityMap::supported(size_t cell) const {
   // A ramp of up to 26° rises less than a cell over the 3 x 3 cells.
   const auto l = map_.grid().local(cell);
   const auto& g = map_.grid();
-  int lowest = 0, highest = 0;
+  int lowest = 0, highest = 0, unseen = 0;
   for (int dy = -1; dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx) {
       if (dx == 0 && dy == 0) continue;
@@ -236,11 +247,15 @@ bool TraversabilityMap::supported(size_t cell) const {
           map_.state_local(l.x() + dx, l.y() + dy, l.z()) == CellState::kOccupied &&
           map_.state_local(l.x() + dx, l.y() + dy, l.z() + 1) == CellState::kOccupied)
         found = 0;
+      if (!found && config_.unseen_supports && unseen_column(l.x() + dx, l.y() + dy, l.z())) {
+        ++unseen;
+        continue;
+      }
       if (!found) return false;
       lowest = std::min(lowest, *found);
       highest = std::max(highest, *found);
     }
-  return highest - lowest <= config_.max_step_cells;
+  return 8 - unseen >= kMinFloorNeighbours && highest - lowest <= config_.max_step_cells;
 }
 
 double TraversabilityMap::compute_clearance(size_t cell) const {

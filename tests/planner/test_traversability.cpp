@@ -318,6 +318,47 @@ TEST(Traversability, ReturnNoiseAllowanceKeepsANoisyDoorOpen) {
   EXPECT_THROW(doors.validate(), std::invalid_argument);
 }
 
+// A door seen from one side only: its floor is known, the room's floor
+// behind it is not (scanned from 2.2 m before the door on its axis and from
+// off its axis). The
+// door cells lack support on the room side unless unseen neighbours count.
+// (The sensor reaches 2.95 m, so no ring lands past the door: a LiDAR that sees a
+// door's floor sees some floor half a metre behind it, unless, as in a
+// corridor, it only ever looks at the door askew.)
+// The top of a low wall, whose far side is unseen too, stays no floor.
+TEST(Traversability, UnseenFloorBeyondADoorSupportsItsCells) {
+  testing::AnalyticWorld w;
+  w.add_room(0, 0, 10, 6, 3.0);
+  const double y0 = 2.62, width = 0.76, mid = y0 + 0.5 * width;
+  w.boxes.emplace_back(Eigen::Vector3d(4.9, 0, 0), Eigen::Vector3d(5.1, y0, 3.0));
+  w.boxes.emplace_back(Eigen::Vector3d(4.9, y0 + width, 0), Eigen::Vector3d(5.1, 6, 3.0));
+  w.boxes.emplace_back(Eigen::Vector3d(1.0, 4.6, 0), Eigen::Vector3d(3.0, 4.8, 0.5));  // a low wall
+  OccupancyMap::Config short_range = room_map_config();
+  short_range.max_range_m = 2.95;
+  OccupancyMap map(short_range);
+  for (const Eigen::Vector3d& o : {Eigen::Vector3d(2.2, mid, 0.75), Eigen::Vector3d(1.5, 1.0, 0.75),
+                                   Eigen::Vector3d(3.0, 1.0, 0.75), Eigen::Vector3d(1.5, 3.8, 0.75)})
+    map.insert(testing::lidar_scan(w, o, 2.95));
+  TraversabilityMap::Config doors;
+  doors.safety_margin_m = 0.05;
+  doors.subcell_search_m = 0.15;
+  doors.support_under_obstacles = true;
+  TraversabilityMap::Config unseen = doors;
+  unseen.unseen_supports = true;
+  const TraversabilityMap closed(map, doors), open(map, unseen);
+  const auto door = map.index_W({5.0, mid, -0.1});
+  const auto behind = map.index_W({5.45, mid, -0.1});
+  ASSERT_TRUE(door && behind);
+  ASSERT_TRUE(closed.is_floor(*door));
+  ASSERT_EQ(map.state(*behind), CellState::kUnknown);  // the premise: the room's floor unseen
+  EXPECT_FALSE(closed.is_traversable(*door));
+  EXPECT_TRUE(open.is_traversable(*door));
+  size_t wall_top_open = 0;
+  for (double x = 1.15; x < 3.0; x += 0.3)
+    if (const auto top = map.index_W({x, 4.7, 0.45})) wall_top_open += open.is_traversable(*top);
+  EXPECT_EQ(wall_top_open, 0u);
+}
+
 // Invalidating only what the changed cells can reach must give the answers
 // of a map that forgets everything: drive up the ramp scan by scan, query
 // every cell after each (so stale answers would be cached), and compare each

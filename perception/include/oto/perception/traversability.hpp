@@ -47,6 +47,13 @@ class TraversabilityMap {
     // three cells stands in the door cells' neighbours. Off: those
     // neighbours have no floor, and the door is closed to the planner.
     bool support_under_obstacles = false;
+    // A neighbour never observed (no free space seen from a step below its
+    // level to a step above, nothing above its level) counts as support if at least five neighbours
+    // are floor: the floor beyond a door is unseen until the robot looks
+    // straight through from about 3 m (the LiDAR's lowest ring), and without
+    // it the door cell, and the room behind, are closed to the planner. Wall
+    // tops and deck edges still fail: the air beside them has been seen.
+    bool unseen_supports = false;
     // A cell whose centre lies closer to an obstacle than the hard clearance
     // is still traversable if a point within this distance of its centre
     // (a 5 cm lattice, the best point then refined to 1 cm) keeps the clearance: a 0.75 m door holds the 0.6 m
@@ -73,6 +80,7 @@ class TraversabilityMap {
       v("subcell_search_m", c.subcell_search_m);
       v("return_noise_m", c.return_noise_m);
       v("support_under_obstacles", c.support_under_obstacles);
+      v("unseen_supports", c.unseen_supports);
     }
     void validate() const;
   };
@@ -148,6 +156,8 @@ class TraversabilityMap {
   double searched_clearance(int64_t x, int64_t y, int64_t z, const Eigen::Vector2d& centre) const;
   Eigen::AlignedBox2d without_noise(const Eigen::AlignedBox2d& extent) const;  // return_noise_m off each side
   bool supported(size_t cell) const;
+  bool unseen_column(int64_t x, int64_t y, int64_t z) const;
+  static constexpr int kMinFloorNeighbours = 5;  // with unseen_supports
   bool compute_floor(size_t cell) const;
   uint8_t cached(size_t cell) const {
     uint8_t& c = cache_[cell];
