@@ -15,7 +15,7 @@ navigation:
     max_step_m: 0.15             # ours (CMU: none): ground only where reached in steps of 0.15 m; higher edges are walls or drops
   gap_approach:
     approach_m: 1.0              # ours (CMU: none): doors narrower than 1.125 m are driven through on their axis
-    min_width_m: 0.72            # ours: ... if at least the doors the planner opens (0.6 m body + 2 x 0.05 m + 2 cm)
+    min_width_m: 0.72            # ours: ... if at least the doors the planner opens (0.6 m body + 2 x 0.06 m)
 planner:
   refusal_memory_s: 120          # ours: cells where motion was refused are closed this long
   lookahead:
@@ -33,7 +33,7 @@ planner:
   map:
     extent_step_back_returns: 9  # ours: obstacle extents that do not grow with range noise (doors stay open)
   traversability:
-    safety_margin_m: 0.05        # ours: a 0.75 m door holds the 0.6 m body with 7.5 cm each side
+    safety_margin_m: 0.06        # ours: the 0.72 m gaps navigation threads; a 0.75 m door holds the 0.6 m body with 7.5 cm each side
     subcell_search_m: 0.15       # ours: clearance searched within the cell (half a 0.3 m cell)
     support_under_obstacles: true  # ours: a door's jambs stand in its cells' neighbours
     unseen_supports: true        # ours: unseen floor beyond a door supports its cells

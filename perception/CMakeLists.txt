@@ -9,6 +9,7 @@ add_library(oto_perception
   src/blocked_sight_cache.cpp
   src/line_of_sight.cpp
   src/roadmap.cpp
+  src/path_geometry.cpp
   src/path_smoothing.cpp
   src/refusal_memory.cpp
 )

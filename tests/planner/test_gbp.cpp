@@ -21,6 +21,7 @@
 #include "oto/perception/roadmap.hpp"
 #include "oto/planners/gbp/gbp.hpp"
 #include "oto/planners/sampling/ground_edges.hpp"
+#include "oto/perception/path_geometry.hpp"
 #include "oto/planners/sampling/ground_path.hpp"
 
 namespace oto::testing {
@@ -418,7 +419,7 @@ TEST(Gbp, AnUnreachablePathClosesThePlaceAheadOfTheRobot) {
   c.map_into(planner);
   const Path path = planner.plan(at(0), 0.0).path;
   ASSERT_GE(path.waypoints_W.size(), 2u);
-  const Eigen::Vector3d ahead = planners::sampling::point_ahead(path, at(0).position_W, 1.0);
+  const Eigen::Vector3d ahead = perception::point_ahead(path, at(0).position_W, 1.0);
   const auto cell = planner.traversability().floor_near(ahead + Eigen::Vector3d(0, 0, 0.2), 1.0, 0.0);
   ASSERT_TRUE(cell && planner.traversability().is_traversable(*cell));
   planners::NavFeedback f;

@@ -12,6 +12,7 @@
 #include "map_fixtures.hpp"
 #include "modules.hpp"
 #include "oto/perception/roadmap.hpp"
+#include "oto/perception/path_geometry.hpp"
 #include "oto/planners/sampling/ground_path.hpp"
 
 namespace oto::testing {
@@ -112,9 +113,9 @@ TEST(StartAtRobot, UnchangedWhereTheRobotHasNoFloorOrThePathIsAPoint) {
 TEST(PointAhead, WalksAlongThePathFromTheNearestPoint) {
   Path path;
   path.waypoints_W = {{0, 0, 0}, {4, 0, 0}, {4, 3, 0}};
-  EXPECT_TRUE(planners::sampling::point_ahead(path, {1.0, 0.4, 0}, 1.0).isApprox(Eigen::Vector3d(2, 0, 0)));
-  EXPECT_TRUE(planners::sampling::point_ahead(path, {3.5, -0.2, 0}, 1.5).isApprox(Eigen::Vector3d(4, 1, 0)));
-  EXPECT_TRUE(planners::sampling::point_ahead(path, {4.2, 2.5, 0}, 1.0).isApprox(Eigen::Vector3d(4, 3, 0)));
+  EXPECT_TRUE(perception::point_ahead(path, {1.0, 0.4, 0}, 1.0).isApprox(Eigen::Vector3d(2, 0, 0)));
+  EXPECT_TRUE(perception::point_ahead(path, {3.5, -0.2, 0}, 1.5).isApprox(Eigen::Vector3d(4, 1, 0)));
+  EXPECT_TRUE(perception::point_ahead(path, {4.2, 2.5, 0}, 1.0).isApprox(Eigen::Vector3d(4, 3, 0)));
 }
 
 TEST(Roadmap, DistancesToTargetsEqualTheFullSearchs) {

@@ -300,6 +300,15 @@ TEST(Traversability, ADoorWithLittleToSpareIsFoundBetweenTheSearchLattice) {
   doors.subcell_search_m = 0.15;
   doors.support_under_obstacles = true;
   for (double y0 = 2.50; y0 < 2.60; y0 += 0.01) EXPECT_TRUE(door_connects(y0, 0.72, doors)) << y0;
+  // With 6 cm (the 0.72 m gaps the local planner threads), 0.75 m is open
+  // wherever it falls and 0.68 m nowhere. The jambs' returns fall up to a ray
+  // spacing short of their corners, so a door reads up to 2 cm wider than it
+  // is: 0.70 m is open at some offsets.
+  doors.safety_margin_m = 0.06;
+  for (double y0 = 2.50; y0 < 2.60; y0 += 0.02) {
+    EXPECT_TRUE(door_connects(y0, 0.75, doors)) << y0;
+    EXPECT_FALSE(door_connects(y0, 0.68, doors)) << y0;
+  }
 }
 
 // Range noise widens the jambs' extents into a door: returns 3 cm short close

@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "oto/core/wall_clock.hpp"
+#include "oto/perception/path_geometry.hpp"
 #include "oto/planners/sampling/ground_edges.hpp"
 #include "oto/planners/sampling/ground_path.hpp"
 #include "oto/planners/sampling/ground_sampler.hpp"
@@ -347,7 +348,7 @@ bool GbpPlanner::following(const Pose2_5& robot, double t_s) const {
   if (current_.waypoints_W.size() < 2 || t_s > current_deadline_s_) return false;
   // Navigation dropped the path.
   if (navigation().goal_unreachable) return false;
-  const sampling::PathProjection at = sampling::project_on_path(current_, robot.position_W);
+  const perception::PathProjection at = perception::project_on_path(current_, robot.position_W);
   if (at.offset_m > kOffPath_m || at.remaining_m <= config_.replan_remaining_m) return false;
   // Navigation reports arriving at this path's end (not at an earlier one's).
   if (navigation().goal_reached && at.remaining_m <= kArrived_m) return false;
@@ -375,7 +376,7 @@ PlanResult GbpPlanner::plan(const Pose2_5& robot, double t_s) {
   const auto t_start = Clock::now();
   PlanResult result;
   trav_.refresh();
-  refusals_.update(sampling::refused_places(navigation().refusals_W, navigation().goal_unreachable, current_,
+  refusals_.update(perception::refused_places(navigation().refusals_W, navigation().goal_unreachable, current_,
                                             robot.position_W),
                    t_s, trav_);
   gain_cache_.clear();

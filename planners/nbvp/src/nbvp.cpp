@@ -168,7 +168,7 @@ PlanResult NbvpPlanner::plan(const Pose2_5& robot, double t_s) {
   PlanResult result;
   trav_.refresh();
   refusals_.update(
-      sampling::refused_places(navigation().refusals_W, navigation().goal_unreachable, sent_, robot.position_W), t_s,
+      perception::refused_places(navigation().refusals_W, navigation().goal_unreachable, sent_, robot.position_W), t_s,
       trav_);
   best_branch_.clear();
   const auto root = trav_.floor_near(robot.position_W + Eigen::Vector3d(0, 0, 0.2), 1.0, 1.0);

@@ -219,8 +219,9 @@ PlanResult ExplorationPlanner::plan(const Pose2_5& robot, double t_s) {
 // it ended before the viewpoints (no floor, or a way out of a pocket).
 bool ExplorationPlanner::run_cycle(const Pose2_5& robot, Cycle& c, CycleReport& report) {
   trav_.refresh();
-  refusals_.update(navigation().refusals_W, c.t_s, trav_);
   c.base_W = robot.position_W;
+  refusals_.update(perception::refused_places(navigation().refusals_W, navigation().goal_unreachable, sent_path_, c.base_W),
+                   c.t_s, trav_);
   roadmap_.add_pose(c.base_W, trav_);
   // Where the robot went since the last plan, for arrival at a viewpoint.
   c.track_W.swap(track_since_plan_W_);
@@ -236,6 +237,9 @@ bool ExplorationPlanner::run_cycle(const Pose2_5& robot, Cycle& c, CycleReport& 
   global_stage(c, report);
   local_tour_stage(robot, c, report);
   goal_stage(c, report);
+  sent_path_ = report.path;
+  if (sent_path_.empty() && report.lookahead_W && report.waypoint_W)
+    sent_path_ = path_to_waypoint(c, *report.lookahead_W, *report.waypoint_W);
   return true;
 }
 

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "oto/core/pose.hpp"
 #include "oto/perception/traversability.hpp"
 
 namespace oto::perception {
@@ -31,5 +32,14 @@ class RefusalMemory {
   double memory_s_, radius_m_;
   std::deque<std::pair<double, Eigen::Vector3d>> places_;  // (t, place), oldest first
 };
+
+// The places a planner closes this cycle: navigation's refused steps and,
+// if navigation gave path up for lack of progress, the point
+// kUnreachedAhead_m ahead of the robot on it (ours: else the planner, whose
+// map holds a kerb or a step its cells smooth over for floor, sends the
+// same path again until the run's no-progress rule ends it).
+constexpr double kUnreachedAhead_m = 1.0;
+std::vector<Eigen::Vector3d> refused_places(const std::vector<Eigen::Vector3d>& refused_W, bool gave_up,
+                                            const Path& path, const Eigen::Vector3d& robot_W);
 
 }  // namespace oto::perception

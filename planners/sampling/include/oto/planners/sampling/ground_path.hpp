@@ -8,7 +8,6 @@
 // treatment the TARE planner gives its A* paths.
 
 #include <Eigen/Core>
-#include <limits>
 #include <vector>
 
 #include "oto/core/pose.hpp"
@@ -38,28 +37,5 @@ struct PolylinePrefix {
   size_t next = 0;
 };
 PolylinePrefix polyline_prefix(const std::vector<Eigen::Vector3d>& points_W, double length_m);
-
-// The point of the path nearest p (in the plane): how far p is from it, the
-// length from it to the path's end, and where it is (on the segment ending
-// at waypoint `next`; the first such point on ties).
-struct PathProjection {
-  double offset_m = std::numeric_limits<double>::infinity();
-  double remaining_m = 0.0;
-  size_t next = 0;
-  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();
-};
-PathProjection project_on_path(const Path& path, const Eigen::Vector3d& p_W);
-
-// The point ahead_m along path from its point nearest robot_W, or its end.
-Eigen::Vector3d point_ahead(const Path& path, const Eigen::Vector3d& robot_W, double ahead_m);
-
-// The places a planner closes this cycle: navigation's refused steps and,
-// if navigation gave path up for lack of progress, the point
-// kUnreachedAhead_m ahead of the robot on it (ours: else the planner, whose
-// map holds a kerb or a step its cells smooth over for floor, sends the
-// same path again until the run's no-progress rule ends it).
-constexpr double kUnreachedAhead_m = 1.0;
-std::vector<Eigen::Vector3d> refused_places(const std::vector<Eigen::Vector3d>& refused_W, bool gave_up,
-                                            const Path& path, const Eigen::Vector3d& robot_W);
 
 }  // namespace oto::planners::sampling

@@ -63,7 +63,9 @@ struct ExplorationConfig {
   // Where navigation reports refused motion (NavFeedback::refusals_W), the
   // cells within 0.25 m are closed to the planner for this long (ours; 0:
   // ignored). A hole narrower than a map cell reads as floor, and only the
-  // refusal shows it.
+  // refusal shows it. So is the place 1 m ahead on the way the robot was
+  // sent when navigation gives that way up (a door the map holds open and
+  // the robot cannot pass), as GBP and NBVP do.
   double refusal_memory_s = 0.0;
   // OTO's parts: read by planners::oto::make_planner, which builds the
   // planner with them as strategies (all off: TARE).
@@ -183,6 +185,7 @@ class ExplorationPlanner : public Planner {
   FrontierInspection inspection_;  // frontiers looked at from close by no longer keep subspaces open
   ViewpointCommitment commitment_;  // the local tour's first viewpoint being driven to
   std::vector<Eigen::Vector3d> track_since_plan_W_;  // base positions at the scans since the last plan
+  Path sent_path_;  // the way the robot was last sent (the planner's path to the lookahead in waypoint mode)
   Lookahead lookahead_;
   Momentum momentum_;      // lookahead mode: TARE's direction-change count
   Momentum leg_momentum_;  // the same over motions of lookahead.momentum_leg_m (ours)
