@@ -51,6 +51,36 @@ TEST(ExplorationPlanner, EscapesAPocketTheMapClosedAroundIt) {
 }
 
 
+// TARE's waypoint mode: when navigation gives the way up (the robot made no
+// progress: a door the map holds open that the body cannot pass), the place
+// 1 m ahead on the way it was sent is closed to the planner, as a refused
+// step is; the robot's own place stays open.
+TEST(ExplorationPlanner, AWayNavigationGivesUpIsClosedOneMetreAhead) {
+  testing::AnalyticWorld w;
+  w.add_room(0, 0, 20, 3, 2.5);
+  ExplorationConfig config;
+  config.map = testing::ground_map_config(Eigen::AlignedBox3d(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(21, 4, 4)));
+  config.lookahead.motion_goal = "lookahead";
+  config.refusal_memory_s = 120.0;
+  const Pose2_5 robot{Eigen::Vector3d(3.0, 1.5, 0.0), 0.0};
+  ExplorationPlanner planner(config, robot);
+  for (double x : {1.5, 3.0, 4.5}) planner.add_scan(testing::lidar_scan(w, {x, 1.5, 0.75}));
+  const PlanResult first = planner.plan(robot, 0.0);
+  ASSERT_TRUE(first.waypoint_W);
+  const Eigen::Vector3d dir = (*first.waypoint_W - robot.position_W).normalized();
+  const auto& trav = planner.traversability();
+  const auto ahead = trav.floor_near(robot.position_W + dir + Eigen::Vector3d(0, 0, 0.2), 0.2, 0.0);
+  const auto here = trav.floor_near(robot.position_W + Eigen::Vector3d(0, 0, 0.2), 0.2, 0.0);
+  ASSERT_TRUE(ahead && here);
+  ASSERT_TRUE(trav.is_traversable(*ahead));
+  planners::NavFeedback f;
+  f.goal_unreachable = true;
+  planner.on_navigation(f);
+  planner.plan(robot, 1.0);
+  EXPECT_FALSE(trav.is_traversable(*ahead));
+  EXPECT_TRUE(trav.is_traversable(*here));
+}
+
 TEST(ExplorationPlanner, PlansFromTheMainGroundWhenTheWayOutEndsUnderTheRobot) {
   // Garage oto seed 10: the robot stood on a floor cell R too close to an
   // obstacle at body height, between an isolated traversable cell A (y - 1)
