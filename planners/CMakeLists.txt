@@ -69,7 +69,7 @@ target_link_libraries(oto_planners INTERFACE oto_tare oto_oto oto_nbvp oto_gbp)
 # A fixed route (a world's route file, or the oracle's route), driven once.
 add_library(oto_route route/src/route_planner.cpp)
 target_include_directories(oto_route PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/route/include)
-target_link_libraries(oto_route PUBLIC oto_planner_api PRIVATE oto_warnings)
+target_link_libraries(oto_route PUBLIC oto_planner_api oto_perception PRIVATE oto_warnings)
 target_link_libraries(oto_planners INTERFACE oto_route)
 
 # The example planner (docs/adding-a-planner.md): the nearest reachable frontier.
