@@ -414,19 +414,28 @@ void ExplorationPlanner::local_tour_stage(const Pose2_5& robot, Cycle& c, CycleR
 // A global route, once taken, is kept until its goal is reached (or 90 s
 // pass, or it stops being worth it): small local gains found on the way
 // would otherwise pull the robot back and forth between the two modes.
+bool ExplorationPlanner::accept_if_reached(size_t cell, const Cycle& c) {
+  const auto g = subspaces_.goal(cell);
+  if (!g || subspaces_.state(cell) != SubspaceState::kExploring) return false;
+  if ((trav_.base_W(*g) - c.base_W).norm() > config_.subspaces.reached_radius_m) return false;
+  subspaces_.accept_as_covered(cell, c.base_W);
+  for (const perception::FrontierCluster& f : c.open_clusters)
+    if (subspaces_.cell_of(f.lowest_W) == cell) inspection_.close(f.cells.begin(), f.cells.end());
+  return true;
+}
+
 void ExplorationPlanner::check_global_commitment(const Cycle& c) {
+  // In waypoint mode the robot may have driven the global loop's other way,
+  // to the entry's goal: arriving there settles that cell the same way.
+  if (config_.lookahead.waypoint_mode() && c.global_entry && c.global_entry != global_commit_)
+    accept_if_reached(*c.global_entry, c);
   if (!global_commit_) return;
   const auto g = subspaces_.goal(*global_commit_);
   const bool still_exploring = g && subspaces_.state(*global_commit_) == SubspaceState::kExploring;
-  const bool reached = still_exploring && (trav_.base_W(*g) - c.base_W).norm() <= config_.subspaces.reached_radius_m;
   // Arrived and the cell is still exploring: what is left there cannot be
   // resolved from the ground (sending the robot back would loop). Its open
   // frontiers count as looked at, although not all were in line of sight.
-  if (reached) {
-    subspaces_.accept_as_covered(*global_commit_, c.base_W);
-    for (const perception::FrontierCluster& f : c.open_clusters)
-      if (subspaces_.cell_of(f.lowest_W) == global_commit_) inspection_.close(f.cells.begin(), f.cells.end());
-  }
+  const bool reached = still_exploring && accept_if_reached(*global_commit_, c);
   const bool valid = still_exploring && !reached && !subspaces_.unreachable(*global_commit_) &&
                      c.t_s - global_commit_time_s_ < 90.0;
   if (!valid) global_commit_.reset();
@@ -445,10 +454,13 @@ void ExplorationPlanner::goal_stage(Cycle& c, CycleReport& report) {
   }
   check_global_commitment(c);
   // The global tour was ordered before the commitment was checked: its next
-  // subspace may be the one just accepted as covered (no goal any more).
+  // subspace (or its entry) may be the one just accepted as covered (no goal any more).
   if (c.global_goal &&
       !(subspaces_.goal(*c.global_goal) && subspaces_.state(*c.global_goal) == SubspaceState::kExploring))
     c.global_goal.reset();
+  if (c.global_entry &&
+      !(subspaces_.goal(*c.global_entry) && subspaces_.state(*c.global_entry) == SubspaceState::kExploring))
+    c.global_entry.reset();
   // The first viewpoint committed to is kept until reached (see
   // ViewpointCommitment); on arrival what it promised is given up.
   std::optional<size_t> committed;

@@ -135,6 +135,8 @@ class ExplorationPlanner : public Planner {
   void local_tour_stage(const Pose2_5& robot, Cycle& c, CycleReport& report);
   void goal_stage(Cycle& c, CycleReport& report);
   void check_global_commitment(const Cycle& c);
+  // Accepts an exploring cell as covered once the robot is at its goal.
+  bool accept_if_reached(size_t cell, const Cycle& c);
   void drive_local(Cycle& c, std::optional<size_t> committed, CycleReport& report);
   void drive_global(Cycle& c, CycleReport& report);
   // TARE's waypoint (lookahead mode): the tour's viewpoints the robot has
