@@ -3,10 +3,11 @@
 # OTO hand over TARE's released lookahead waypoint, GBP and NBVP their
 # paths as their releases execute them (GBP the whole path, planning again
 # once it is driven; NBVP the best branch's first edge). The planner's
-# traversability then lets doors the body fits through with 5 cm each side
-# pass wherever its 0.3 m grid falls, and closes places where navigation
-# reports refused motion; the robot drives through narrow doors on their
-# axis and takes wide blocks' tops for obstacles. Layer it with --config
+# traversability then lets doors the body fits through with 6 cm each side
+# (0.72 m) pass wherever its 0.3 m grid falls, also when the floor beyond
+# them is unseen, and closes places where navigation reports refused motion
+# or gives a way up; the robot drives through narrow doors on their axis
+# and takes wide blocks' tops for obstacles. Layer it with --config
 # after the profile:
 #   oto_explore --world worlds/indoor.yaml --method tare --config configs/local_planner.yaml
 navigation:
