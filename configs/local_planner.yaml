@@ -23,6 +23,7 @@ planner:
     motion_goal: lookahead       # TARE release: GetLookAheadPoint / PublishWaypoint
     use_momentum: true           # TARE release: kUseMomentum (indoor and garage configs); the header's default
     momentum_leg_m: 4.0          # ours: momentum also from turns counted over 4 m motions (a shuttle along legs under 24 m)
+    momentum_keeps_global: true  # ours: with momentum on, a committed global route beats a local tour that leads back
   viewpoints:
     horizon_roll_fraction: 0.2   # TARE release: the viewpoint grid rolls by kRolloverStepsize = kNumber / 5
   selection:

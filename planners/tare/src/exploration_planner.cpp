@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "oto/core/wall_clock.hpp"
+#include "oto/perception/path_geometry.hpp"
 #include "oto/perception/path_smoothing.hpp"
 #include "oto/planners/tare/viewpoint_graph.hpp"
 
@@ -474,8 +475,14 @@ void ExplorationPlanner::goal_stage(Cycle& c, CycleReport& report) {
     }
   }
   const bool tour_found = c.tour && !c.tour->viewpoints.empty();
-  const bool local_worth =
+  bool local_worth =
       committed || (tour_found && (!global_commit_ || c.tour->covered_gain >= 3.0 * config_.selection.min_gain));
+  // Ours (momentum_keeps_global): a robot shuttling between the two modes
+  // (momentum on) keeps to a committed global route rather than turn back
+  // for a local tour every way to which leads back the way it came.
+  if (local_worth && waypoint_mode && global_commit_ && config_.lookahead.momentum_keeps_global &&
+      (momentum_.active() || leg_momentum_.active()) && tour_leads_back(c))
+    local_worth = false;
   if (local_worth && waypoint_mode) {
     drive_local_lookahead(c, report);
   } else if (local_worth) {
@@ -484,6 +491,22 @@ void ExplorationPlanner::goal_stage(Cycle& c, CycleReport& report) {
     drive_global(c, report);
   }
   report.times.paths_ms = ms_since(t0);
+}
+
+// Whether the way to every viewpoint of the tour starts against the robot's
+// motion (the point kBackProbe_m along the planner's path to it behind the robot).
+bool ExplorationPlanner::tour_leads_back(const Cycle& c) const {
+  constexpr double kBackProbe_m = 3.0;
+  const Eigen::Vector2d dir = heading_of_motion(c);
+  for (int v : c.tour->viewpoints) {
+    const auto path = c.field->path_to(c.local.viewpoints[v].floor_cell);
+    if (!path || path->cells.size() < 2) return false;
+    Path p;
+    for (size_t cell : path->cells) p.waypoints_W.push_back(trav_.base_W(cell));
+    const Eigen::Vector3d ahead = perception::point_ahead(p, p.waypoints_W.front(), kBackProbe_m);
+    if ((ahead - c.base_W).head<2>().dot(dir) >= 0.0) return false;
+  }
+  return true;
 }
 
 // Through the committed viewpoint (if any) and the tour's first ones.

@@ -137,6 +137,7 @@ class ExplorationPlanner : public Planner {
   void check_global_commitment(const Cycle& c);
   // Accepts an exploring cell as covered once the robot is at its goal.
   bool accept_if_reached(size_t cell, const Cycle& c);
+  bool tour_leads_back(const Cycle& c) const;
   void drive_local(Cycle& c, std::optional<size_t> committed, CycleReport& report);
   void drive_global(Cycle& c, CycleReport& report);
   // TARE's waypoint (lookahead mode): the tour's viewpoints the robot has

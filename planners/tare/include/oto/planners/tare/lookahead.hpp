@@ -54,6 +54,9 @@ struct LookaheadConfig {
   // Ours, 0 = off: a second count of the same kind over motions of at least
   // this length (Momentum::Config::sample_every_m); either turns momentum on.
   double momentum_leg_m = 0.0;
+  // Ours: while momentum is on, a committed global route is kept over a
+  // local tour every way to which leads back the way the robot came.
+  bool momentum_keeps_global = false;
   bool relocate_aligned = false;
   static void fields(auto& v, auto& c) {
     v("motion_goal", c.motion_goal);
@@ -67,6 +70,7 @@ struct LookaheadConfig {
     v("direction_change_count_thr", c.direction_change_count_thr);
     v("direction_no_change_count_thr", c.direction_no_change_count_thr);
     v("momentum_leg_m", c.momentum_leg_m);
+    v("momentum_keeps_global", c.momentum_keeps_global);
     v("relocate_aligned", c.relocate_aligned);
   }
   bool waypoint_mode() const { return motion_goal == "lookahead"; }
