@@ -12,6 +12,7 @@ namespace oto::planners::tare {
 // or on the path to the last.
 void ExplorationPlanner::drive_local_lookahead(Cycle& c, CycleReport& report) {
   global_commit_.reset();
+  driving_to_entry_.reset();
   report.selected_viewpoints = c.tour->viewpoints.size();
   report.tour_gain = c.tour->covered_gain;
   report.mode = "local";

@@ -188,6 +188,7 @@ class ExplorationPlanner : public Planner {
   FrontierInspection inspection_;  // frontiers looked at from close by no longer keep subspaces open
   ViewpointCommitment commitment_;  // the local tour's first viewpoint being driven to
   std::vector<Eigen::Vector3d> track_since_plan_W_;  // base positions at the scans since the last plan
+  std::optional<size_t> driving_to_entry_;  // global mode went the loop's way back, to this subspace
   Path sent_path_;  // the way the robot was last sent (the planner's path to the lookahead in waypoint mode)
   Lookahead lookahead_;
   Momentum momentum_;      // lookahead mode: TARE's direction-change count
