@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "oto/perception/path_geometry.hpp"
 #include "oto/planners/tare/exploration_planner.hpp"
 
 namespace oto::planners::tare {
@@ -188,6 +189,22 @@ Path ExplorationPlanner::path_to_waypoint(const Cycle& c, const Eigen::Vector3d&
   Path path = smooth(grid->cells);
   if ((waypoint_W - path.waypoints_W.back()).head<2>().norm() > 0.5) path.waypoints_W.push_back(waypoint_W);
   return path;
+}
+
+// Whether the way to every viewpoint of the tour starts against the robot's
+// motion (the point kBackProbe_m along the planner's path to it behind the robot).
+bool ExplorationPlanner::tour_leads_back(const Cycle& c) const {
+  constexpr double kBackProbe_m = 3.0;
+  const Eigen::Vector2d dir = heading_of_motion(c);
+  for (int v : c.tour->viewpoints) {
+    const auto path = c.field->path_to(c.local.viewpoints[v].floor_cell);
+    if (!path || path->cells.size() < 2) return false;
+    Path p;
+    for (size_t cell : path->cells) p.waypoints_W.push_back(trav_.base_W(cell));
+    const Eigen::Vector3d ahead = perception::point_ahead(p, p.waypoints_W.front(), kBackProbe_m);
+    if ((ahead - c.base_W).head<2>().dot(dir) >= 0.0) return false;
+  }
+  return true;
 }
 
 }  // namespace oto::planners::tare

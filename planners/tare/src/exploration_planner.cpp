@@ -238,9 +238,12 @@ bool ExplorationPlanner::run_cycle(const Pose2_5& robot, Cycle& c, CycleReport& 
   global_stage(c, report);
   local_tour_stage(robot, c, report);
   goal_stage(c, report);
-  sent_path_ = report.path;
-  if (sent_path_.empty() && report.lookahead_W && report.waypoint_W)
-    sent_path_ = path_to_waypoint(c, *report.lookahead_W, *report.waypoint_W);
+  // Only read when navigation gives a way up and refusals are remembered.
+  if (config_.refusal_memory_s > 0.0) {
+    sent_path_ = report.path;
+    if (sent_path_.empty() && report.lookahead_W && report.waypoint_W)
+      sent_path_ = path_to_waypoint(c, *report.lookahead_W, *report.waypoint_W);
+  }
   return true;
 }
 
@@ -412,9 +415,6 @@ void ExplorationPlanner::local_tour_stage(const Pose2_5& robot, Cycle& c, CycleR
   report.times.selection_ms = ms_since(t0);
 }
 
-// A global route, once taken, is kept until its goal is reached (or 90 s
-// pass, or it stops being worth it): small local gains found on the way
-// would otherwise pull the robot back and forth between the two modes.
 bool ExplorationPlanner::accept_if_reached(size_t cell, const Cycle& c) {
   const auto g = subspaces_.goal(cell);
   if (!g || subspaces_.state(cell) != SubspaceState::kExploring) return false;
@@ -425,6 +425,9 @@ bool ExplorationPlanner::accept_if_reached(size_t cell, const Cycle& c) {
   return true;
 }
 
+// A global route, once taken, is kept until its goal is reached (or 90 s
+// pass, or it stops being worth it): small local gains found on the way
+// would otherwise pull the robot back and forth between the two modes.
 void ExplorationPlanner::check_global_commitment(const Cycle& c) {
   // In waypoint mode the robot may have driven the global loop's other way,
   // to the entry's goal: arriving there settles that cell the same way
@@ -491,22 +494,6 @@ void ExplorationPlanner::goal_stage(Cycle& c, CycleReport& report) {
     drive_global(c, report);
   }
   report.times.paths_ms = ms_since(t0);
-}
-
-// Whether the way to every viewpoint of the tour starts against the robot's
-// motion (the point kBackProbe_m along the planner's path to it behind the robot).
-bool ExplorationPlanner::tour_leads_back(const Cycle& c) const {
-  constexpr double kBackProbe_m = 3.0;
-  const Eigen::Vector2d dir = heading_of_motion(c);
-  for (int v : c.tour->viewpoints) {
-    const auto path = c.field->path_to(c.local.viewpoints[v].floor_cell);
-    if (!path || path->cells.size() < 2) return false;
-    Path p;
-    for (size_t cell : path->cells) p.waypoints_W.push_back(trav_.base_W(cell));
-    const Eigen::Vector3d ahead = perception::point_ahead(p, p.waypoints_W.front(), kBackProbe_m);
-    if ((ahead - c.base_W).head<2>().dot(dir) >= 0.0) return false;
-  }
-  return true;
 }
 
 // Through the committed viewpoint (if any) and the tour's first ones.
