@@ -24,6 +24,7 @@ planner:
     use_momentum: true           # TARE release: kUseMomentum (indoor and garage configs); the header's default
     momentum_leg_m: 4.0          # ours: momentum also from turns counted over 4 m motions (a shuttle along legs under 24 m)
     momentum_keeps_global: true  # ours: with momentum on, a committed global route beats a local tour that leads back
+    accept_entry_on_arrival: true  # ours: arriving at the goal of the loop's entry, driven there the way back, settles it
   viewpoints:
     horizon_roll_fraction: 0.2   # TARE release: the viewpoint grid rolls by kRolloverStepsize = kNumber / 5
   selection:

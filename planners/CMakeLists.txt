@@ -16,6 +16,7 @@ add_library(oto_tare
   tare/src/frontier_inspection.cpp
   tare/src/horizon_roll.cpp
   tare/src/lookahead.cpp
+  tare/src/way_back.cpp
   tare/src/momentum.cpp
   tare/src/subspaces.cpp
   tare/src/surface_coverage.cpp

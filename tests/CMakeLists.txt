@@ -41,6 +41,7 @@ oto_planner_test(test_route_planner planner/test_route_planner.cpp)
 oto_planner_test(test_cell_map planner/test_cell_map.cpp)
 oto_planner_test(test_viewpoint_commitment planner/test_viewpoint_commitment.cpp)
 oto_planner_test(test_lookahead planner/test_lookahead.cpp)
+oto_planner_test(test_way_back planner/test_way_back.cpp)
 oto_planner_test(test_viewpoint_selection planner/test_viewpoint_selection.cpp)
 
 oto_test(test_raycaster sim/test_raycaster.cpp)

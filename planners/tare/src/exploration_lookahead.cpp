@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "oto/perception/path_geometry.hpp"
 #include "oto/planners/tare/exploration_planner.hpp"
+#include "oto/planners/tare/way_back.hpp"
 
 namespace oto::planners::tare {
 
@@ -195,16 +195,14 @@ Path ExplorationPlanner::path_to_waypoint(const Cycle& c, const Eigen::Vector3d&
 // motion (the point kBackProbe_m along the planner's path to it behind the robot).
 bool ExplorationPlanner::tour_leads_back(const Cycle& c) const {
   constexpr double kBackProbe_m = 3.0;
-  const Eigen::Vector2d dir = heading_of_motion(c);
+  std::vector<Path> ways_W;
   for (int v : c.tour->viewpoints) {
     const auto path = c.field->path_to(c.local.viewpoints[v].floor_cell);
-    if (!path || path->cells.size() < 2) return false;
-    Path p;
-    for (size_t cell : path->cells) p.waypoints_W.push_back(trav_.base_W(cell));
-    const Eigen::Vector3d ahead = perception::point_ahead(p, p.waypoints_W.front(), kBackProbe_m);
-    if ((ahead - c.base_W).head<2>().dot(dir) >= 0.0) return false;
+    if (!path) return false;
+    Path& way = ways_W.emplace_back();
+    for (size_t cell : path->cells) way.waypoints_W.push_back(trav_.base_W(cell));
   }
-  return true;
+  return every_way_leads_back(ways_W, c.base_W, heading_of_motion(c), kBackProbe_m);
 }
 
 }  // namespace oto::planners::tare

@@ -7,9 +7,9 @@
 #include <stdexcept>
 
 #include "oto/core/wall_clock.hpp"
-#include "oto/perception/path_geometry.hpp"
 #include "oto/perception/path_smoothing.hpp"
 #include "oto/planners/tare/viewpoint_graph.hpp"
+#include "oto/planners/tare/way_back.hpp"
 
 namespace oto::planners::tare {
 
@@ -432,7 +432,8 @@ void ExplorationPlanner::check_global_commitment(const Cycle& c) {
   // In waypoint mode the robot may have driven the global loop's other way,
   // to the entry's goal: arriving there settles that cell the same way
   // (only then: a robot passing near it on other business has not tried).
-  if (driving_to_entry_ && driving_to_entry_ != global_commit_) accept_if_reached(*driving_to_entry_, c);
+  if (config_.lookahead.accept_entry_on_arrival && driving_to_entry_ && driving_to_entry_ != global_commit_)
+    accept_if_reached(*driving_to_entry_, c);
   if (!global_commit_) return;
   const auto g = subspaces_.goal(*global_commit_);
   const bool still_exploring = g && subspaces_.state(*global_commit_) == SubspaceState::kExploring;
@@ -572,12 +573,9 @@ void ExplorationPlanner::drive_global(Cycle& c, CycleReport& report) {
       set_lookahead(c, &along, back.points_W.empty() ? nullptr : &back, report);
       // Which way round it went: arriving at the entry's goal settles it.
       driving_to_entry_.reset();
-      if (report.lookahead_W && !back.points_W.empty()) {
-        const auto offset = [&](const LookaheadPath& l) {
-          return perception::project_on_path(Path{l.points_W}, *report.lookahead_W).offset_m;
-        };
-        if (offset(back) < offset(along)) driving_to_entry_ = c.global_entry;
-      }
+      if (report.lookahead_W && !back.points_W.empty() &&
+          lookahead_on_way_back(Path{along.points_W}, Path{back.points_W}, *report.lookahead_W))
+        driving_to_entry_ = c.global_entry;
     }
   } else if (!subspaces_.exploring().empty()) {
     // Goals found unreachable this cycle are marked; try the rest next cycle.

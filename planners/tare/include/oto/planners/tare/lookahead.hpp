@@ -57,6 +57,10 @@ struct LookaheadConfig {
   // Ours: while momentum is on, a committed global route is kept over a
   // local tour every way to which leads back the way the robot came.
   bool momentum_keeps_global = false;
+  // Ours: when global mode took the loop's way back to its entry, arriving
+  // at the entry's goal settles that subspace as arriving at the global
+  // goal does (otherwise the robot stands at a goal nothing resolves).
+  bool accept_entry_on_arrival = false;
   bool relocate_aligned = false;
   static void fields(auto& v, auto& c) {
     v("motion_goal", c.motion_goal);
@@ -71,6 +75,7 @@ struct LookaheadConfig {
     v("direction_no_change_count_thr", c.direction_no_change_count_thr);
     v("momentum_leg_m", c.momentum_leg_m);
     v("momentum_keeps_global", c.momentum_keeps_global);
+    v("accept_entry_on_arrival", c.accept_entry_on_arrival);
     v("relocate_aligned", c.relocate_aligned);
   }
   bool waypoint_mode() const { return motion_goal == "lookahead"; }
