@@ -196,18 +196,34 @@ void TerrainMap::lower_to_reachable_ground(double base_z) {
     if (has_ground(c) && !reached_[c] && ground_z_[c] > bz + step) ground_z_[c] = bz;
   levels_.resize(counts_.size());
   for (int c = 0; c < static_cast<int>(counts_.size()); ++c) levels_[c] = own_count_[c] > 0 ? own_low_[c] : ground_z_[c];
+  // A cell with no return of its own takes its level from the neighbourhood
+  // quantile, which can carry a raised surface's level a cell towards the
+  // robot (the floor beside a ramp's side, in its shadow): from a cell with
+  // returns the comparison looks across such cells to the next one with
+  // returns. Two at most: the middle of three such cells has no ground.
+  constexpr int kMaxLookedAcross = 2;
   for (int c = 0; c < static_cast<int>(counts_.size()); ++c) {
     if (!has_ground(c)) continue;
     const int ix = c % n, iy = c / n;
-    const int next[2][2] = {{ix + 1, iy}, {ix, iy + 1}};
-    for (const auto& [jx, jy] : next) {
-      if (jx >= n || jy >= n) continue;
-      const int d = jy * n + jx;
-      if (!has_ground(d) || std::abs(levels_[d] - levels_[c]) <= step) continue;
-      const bool c_far = std::abs(levels_[c] - bz) > std::abs(levels_[d] - bz);
-      const int far = c_far ? c : d, near = c_far ? d : c;
-      if (levels_[far] < levels_[near]) drops_.push_back({near, far});
-      else ground_z_[far] = std::min(ground_z_[far], levels_[near]);
+    for (const auto& [sx, sy] : {std::pair{1, 0}, std::pair{0, 1}}) {
+      for (int k = 1; k <= 1 + (own_count_[c] > 0 ? kMaxLookedAcross : 0); ++k) {
+        const int jx = ix + k * sx, jy = iy + k * sy;
+        if (jx >= n || jy >= n) break;
+        const int d = jy * n + jx;
+        if (!has_ground(d)) break;
+        if (std::abs(levels_[d] - levels_[c]) > step) {
+          const bool c_far = std::abs(levels_[c] - bz) > std::abs(levels_[d] - bz);
+          const int far = c_far ? c : d, near = c_far ? d : c;
+          // A drop's wall stands at the near cell's border: the edge is
+          // there or beyond, in the cells looked across.
+          const int toward = c_far ? -1 : 1;
+          if (levels_[far] < levels_[near])
+            drops_.push_back({near, near + toward * (sy * n + sx)});
+          else
+            ground_z_[far] = std::min(ground_z_[far], levels_[near]);
+        }
+        if (own_count_[d] > 0) break;
+      }
     }
   }
 }

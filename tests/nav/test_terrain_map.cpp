@@ -177,6 +177,32 @@ TEST(TerrainMap, WithAStepLimitAnEdgeIsADropFromAboveAndAWallFromBelow) {
   EXPECT_NEAR(height_at(below, 0.9, 0.0), 0.3f, 1e-5f);
 }
 
+// The same platform seen from the floor with the floor beside its edge in
+// its shadow (no returns there, nor from the edge's face): the cells of
+// that strip take their level from their neighbourhoods, the first one the
+// platform's. Its edge must still stand 0.3 m above ground, whether the
+// strip is one cell wide or two (0.2 m cells, the grid's borders at even
+// tenths of a metre around the robot at x = 2.5).
+TEST(TerrainMap, WithAStepLimitAnEdgeIsAWallAcrossTheFloorInItsShadow) {
+  for (const double strip_m : {0.2, 0.4}) {
+    const auto height = [](double x, double y) {
+      if (x >= 1.0) return 0.0;
+      if (y < 2.0) return 0.3;
+      return std::clamp(0.3 - 0.1 * (y - 2.0), 0.0, 0.3);
+    };
+    Scan s;
+    s.origin_W = {2.5, 0, kSensorHeight};
+    for (const auto& p : terrain_scan(height).points_W)
+      if (!(p.x() >= 1.0 && p.x() < 1.0 + strip_m - 1e-9 && p.y() < 2.0)) s.points_W.push_back(p);
+    TerrainMap::Config c;
+    c.max_step_m = 0.15;
+    TerrainMap map(c);
+    map.insert(s, at(2.5, 0.0));
+    EXPECT_NEAR(height_at(map, 0.9, 0.0), 0.3f, 1e-5f) << "strip " << strip_m;
+    EXPECT_NEAR(height_at(map, 2.0, 0.0), 0.0f, 1e-5f) << "strip " << strip_m;
+  }
+}
+
 // A 0.7 m box 0.6 m high with the floor round it and its four faces seen:
 // the neighbourhood quantile smooths its edges into slopes of small steps,
 // but its own cells' lowest returns do not.
