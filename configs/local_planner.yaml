@@ -14,6 +14,8 @@ navigation:
   mode: local_planner            # ours: follower (default) | local_planner (CMU's stack)
   terrain:
     max_step_m: 0.15             # ours (CMU: none): ground only where reached in steps of 0.15 m; higher edges are walls or drops
+  local_planner:
+    min_clearance_m: 0.36        # ours (CMU: none): its 0.45 m x 0.75 scale threads 0.675 m gaps; the body's 0.3 m + the planner's 6 cm margin
   gap_approach:
     approach_m: 1.0              # ours (CMU: none): doors narrower than 1.125 m are driven through on their axis
     min_width_m: 0.72            # ours: ... if at least the doors the planner opens (0.6 m body + 2 x 0.06 m)

@@ -33,6 +33,7 @@ void LocalPlanner::Config::validate() const {
   require_config(min_path_range_m > 0 && path_range_step_m > 0, "min_path_range_m", "and path_range_step_m must be > 0");
   require_config(goal_clear_range_m >= 0, "goal_clear_range_m", "must be >= 0");
   require_config(library.clearance_m > 0 && library.clearance_m < 2, "clearance_m", "must be in (0, 2)");
+  require_config(min_clearance_m >= 0 && min_clearance_m < 2, "min_clearance_m", "must be in [0, 2)");
 }
 
 LocalPlanner::LocalPlanner(const Config& config) : config_(config), library_((config.validate(), config.library)) {
@@ -41,6 +42,19 @@ LocalPlanner::LocalPlanner(const Config& config) : config_(config), library_((co
     const Eigen::Vector2f end = library_.path(i).back();
     end_dir_deg_[i] = static_cast<float>(2.0 * std::atan2(end.y(), end.x()) * kDeg);
   }
+  // The scales plan() steps through, as it steps.
+  for (double scale = config_.path_scale; scale >= config_.min_path_scale - 1e-9; scale -= config_.path_scale_step) {
+    if (config_.library.clearance_m * scale >= config_.min_clearance_m) continue;
+    PathLibrary::Config floored = config_.library;
+    floored.clearance_m = config_.min_clearance_m / scale;
+    floored_.emplace_back(scale, PathLibrary(floored));
+  }
+}
+
+const PathLibrary& LocalPlanner::library_at(double scale) const {
+  for (const auto& [s, library] : floored_)
+    if (std::abs(s - scale) < 1e-6) return library;
+  return library_;
 }
 
 LocalPlanner::Choice LocalPlanner::plan(const Pose2_5& base_W, const Eigen::Vector3d& waypoint_W,
@@ -67,6 +81,7 @@ LocalPlanner::Choice LocalPlanner::plan(const Pose2_5& base_W, const Eigen::Vect
   std::vector<uint8_t> blocked(static_cast<size_t>(kRotations) * PathLibrary::kPaths);
   double scale = config_.path_scale, range = config_.adjacent_range_m;
   while (scale >= config_.min_path_scale - 1e-9 && range >= config_.min_path_range_m - 1e-9) {
+    const PathLibrary& library = library_at(scale);
     std::fill(blocked.begin(), blocked.end(), 0);
     for (const Eigen::Vector2d& o : obstacles) {
       const Eigen::Vector2d q = o / scale;
@@ -78,7 +93,7 @@ LocalPlanner::Choice LocalPlanner::plan(const Pose2_5& base_W, const Eigen::Vect
         const Eigen::Vector2f q2(static_cast<float>(std::cos(a) * q.x() + std::sin(a) * q.y()),
                                  static_cast<float>(-std::sin(a) * q.x() + std::cos(a) * q.y()));
         if (config_.free_away_from_points && q2.x() < 0.0f) continue;
-        const PathLibrary::PathSet* near = library_.paths_near(q2);
+        const PathLibrary::PathSet* near = library.paths_near(q2);
         if (!near) continue;
         uint8_t* row = &blocked[static_cast<size_t>(r) * PathLibrary::kPaths];
         for (size_t i = near->_Find_first(); i < near->size(); i = near->_Find_next(i))

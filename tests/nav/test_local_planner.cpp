@@ -123,5 +123,34 @@ TEST(LocalPlanner, ShrinksThePathsBeforeGivingUp) {
   EXPECT_GT(min_distance(c.path_W, gap, 0.15), c.scale * 0.45 - 1e-6);
 }
 
+// A door in a wall 0.5 m ahead. CMU's smallest scale (0.45 m x 0.75 =
+// 0.3375 m) threads a 0.70 m one; with min_clearance_m 0.36 (the body's
+// 0.3 m and a 6 cm margin) it is blocked and a 0.76 m one is still passed.
+TEST(LocalPlanner, AMinimumClearanceKeepsItOutOfGapsNarrowerThanTheBodyAndMargin) {
+  const auto door = [](double width) {
+    Points wall;
+    add_box(wall, 0.5, 0.7, -4.0, -0.5 * width, 1.0f);
+    add_box(wall, 0.5, 0.7, 0.5 * width, 4.0, 1.0f);
+    return wall;
+  };
+  LocalPlanner::Config cmu, floored;
+  floored.min_clearance_m = 0.36;
+  const auto goes_through = [](const LocalPlanner::Choice& c) {
+    return c.found && c.path_W.waypoints_W.back().x() > 0.7;
+  };
+  const auto cmu_70 = LocalPlanner(cmu).plan(kOrigin, {10, 0, 0}, door(0.70));
+  EXPECT_TRUE(goes_through(cmu_70));
+  EXPECT_NEAR(cmu_70.scale, 0.75, 1e-9);
+  // Blocked, it may slide along the wall, never nearer it than 0.36 m.
+  const auto floored_70 = LocalPlanner(floored).plan(kOrigin, {10, 0, 0}, door(0.70));
+  EXPECT_FALSE(goes_through(floored_70));
+  if (floored_70.found) {
+    EXPECT_GT(min_distance(floored_70.path_W, door(0.70), 0.15), 0.36 - 1e-6);
+  }
+  const auto floored_76 = LocalPlanner(floored).plan(kOrigin, {10, 0, 0}, door(0.76));
+  EXPECT_TRUE(goes_through(floored_76));
+  EXPECT_GT(min_distance(floored_76.path_W, door(0.76), 0.15), 0.36 - 1e-6);
+}
+
 }  // namespace
 }  // namespace oto::nav

@@ -41,6 +41,11 @@ class LocalPlanner {
     // rotation meets it: a robot pressed against a door jamb had no free
     // path, not even the ones leading away.
     bool free_away_from_points = true;
+    // Ours (0: off, CMU): the clearance never falls below this at the
+    // smaller path scales (CMU's 0.45 m x 0.75 threads gaps of 0.675 m),
+    // so that the gaps the local planner passes are the ones the planner's
+    // traversability opens (the body's half width plus its margin).
+    double min_clearance_m = 0.0;
     PathLibrary::Config library;      // CMU searchRadius 0.45 m is library.clearance_m
     static void fields(auto& v, auto& c) {
       v("adjacent_range_m", c.adjacent_range_m);
@@ -56,6 +61,7 @@ class LocalPlanner {
       v("goal_clear_range_m", c.goal_clear_range_m);
       v("two_way_drive", c.two_way_drive);
       v("free_away_from_points", c.free_away_from_points);
+      v("min_clearance_m", c.min_clearance_m);
       v("clearance_m", c.library.clearance_m);
     }
     void validate() const;  // throws std::invalid_argument naming the key
@@ -79,6 +85,10 @@ class LocalPlanner {
   static constexpr int kRotations = 36;
   Config config_;
   PathLibrary library_;
+  // For the scales at which clearance_m x scale < min_clearance_m: the same
+  // paths with the clearance min_clearance_m / scale.
+  std::vector<std::pair<double, PathLibrary>> floored_;
+  const PathLibrary& library_at(double scale) const;
   std::vector<float> end_dir_deg_;  // CMU's endDirPathList: twice the bearing of each path's end
 };
 
