@@ -415,10 +415,14 @@ void ExplorationPlanner::local_tour_stage(const Pose2_5& robot, Cycle& c, CycleR
   report.times.selection_ms = ms_since(t0);
 }
 
-bool ExplorationPlanner::accept_if_reached(size_t cell, const Cycle& c) {
+bool ExplorationPlanner::at_goal(size_t cell, const Cycle& c) const {
   const auto g = subspaces_.goal(cell);
-  if (!g || subspaces_.state(cell) != SubspaceState::kExploring) return false;
-  if ((trav_.base_W(*g) - c.base_W).norm() > config_.subspaces.reached_radius_m) return false;
+  return g && subspaces_.state(cell) == SubspaceState::kExploring &&
+         (trav_.base_W(*g) - c.base_W).norm() <= config_.subspaces.reached_radius_m;
+}
+
+bool ExplorationPlanner::accept_if_reached(size_t cell, const Cycle& c) {
+  if (!at_goal(cell, c)) return false;
   subspaces_.accept_as_covered(cell, c.base_W);
   for (const perception::FrontierCluster& f : c.open_clusters)
     if (subspaces_.cell_of(f.lowest_W) == cell) inspection_.close(f.cells.begin(), f.cells.end());
@@ -440,7 +444,12 @@ void ExplorationPlanner::check_global_commitment(const Cycle& c) {
   // Arrived and the cell is still exploring: what is left there cannot be
   // resolved from the ground (sending the robot back would loop). Its open
   // frontiers count as looked at, although not all were in line of sight.
-  const bool reached = still_exploring && accept_if_reached(*global_commit_, c);
+  // Unless a local tour was refused for this route (momentum_keeps_global):
+  // that tour is still to be driven, so arrival only ends the commitment.
+  const bool kept_over_local = kept_over_local_for_ == global_commit_;
+  const bool reached = still_exploring && (kept_over_local ? at_goal(*global_commit_, c)
+                                                           : accept_if_reached(*global_commit_, c));
+  if (reached) kept_over_local_for_.reset();
   const bool valid = still_exploring && !reached && !subspaces_.unreachable(*global_commit_) &&
                      c.t_s - global_commit_time_s_ < 90.0;
   if (!valid) global_commit_.reset();
@@ -485,8 +494,10 @@ void ExplorationPlanner::goal_stage(Cycle& c, CycleReport& report) {
   // (momentum on) keeps to a committed global route rather than turn back
   // for a local tour every way to which leads back the way it came.
   if (local_worth && waypoint_mode && global_commit_ && config_.lookahead.momentum_keeps_global &&
-      (momentum_.active() || leg_momentum_.active()) && tour_leads_back(c))
+      (momentum_.active() || leg_momentum_.active()) && tour_leads_back(c)) {
     local_worth = false;
+    kept_over_local_for_ = global_commit_;
+  }
   if (local_worth && waypoint_mode) {
     drive_local_lookahead(c, report);
   } else if (local_worth) {

@@ -135,6 +135,7 @@ class ExplorationPlanner : public Planner {
   void local_tour_stage(const Pose2_5& robot, Cycle& c, CycleReport& report);
   void goal_stage(Cycle& c, CycleReport& report);
   void check_global_commitment(const Cycle& c);
+  bool at_goal(size_t cell, const Cycle& c) const;  // within reached_radius of the goal of an exploring cell
   // Accepts an exploring cell as covered once the robot is at its goal.
   bool accept_if_reached(size_t cell, const Cycle& c);
   bool tour_leads_back(const Cycle& c) const;
@@ -189,6 +190,7 @@ class ExplorationPlanner : public Planner {
   ViewpointCommitment commitment_;  // the local tour's first viewpoint being driven to
   std::vector<Eigen::Vector3d> track_since_plan_W_;  // base positions at the scans since the last plan
   std::optional<size_t> driving_to_entry_;  // global mode went the loop's way back, to this subspace
+  std::optional<size_t> kept_over_local_for_;  // the committed route a local tour was refused for
   Path sent_path_;  // the way the robot was last sent (the planner's path to the lookahead in waypoint mode)
   Lookahead lookahead_;
   Momentum momentum_;      // lookahead mode: TARE's direction-change count
