@@ -354,12 +354,20 @@ bool TraversabilityMap::on_ground_of_size(size_t cell, size_t min_cells) const {
 
 std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, double max_drop_m,
                                                     double radius_m) const {
+  return floor_near(p_W, max_drop_m, radius_m, [](size_t) { return true; });
+}
+
+std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, double max_drop_m, double radius_m,
+                                                    const std::function<bool(size_t)>& accept) const {
   const auto& g = map_.grid();
   const auto l = map_.local_W(p_W);
   const auto drop = static_cast<int64_t>(std::ceil(max_drop_m / map_.resolution_m()));
   auto column = [&](int64_t x, int64_t y) -> std::optional<size_t> {
-    for (int64_t z = l.z(); z >= l.z() - drop; --z)
-      if (g.contains_local(x, y, z) && is_traversable(g.index_of_local(x, y, z))) return g.index_of_local(x, y, z);
+    for (int64_t z = l.z(); z >= l.z() - drop; --z) {
+      if (!g.contains_local(x, y, z)) continue;
+      const size_t cell = g.index_of_local(x, y, z);
+      if (is_traversable(cell)) return accept(cell) ? std::optional<size_t>(cell) : std::nullopt;
+    }
     return std::nullopt;
   };
   if (auto c = column(l.x(), l.y())) return c;

@@ -185,6 +185,39 @@ TEST(Subspaces, ATallClusterIsReachedFromItsLowestCell) {
   EXPECT_EQ(subspaces.state(*cell), SubspaceState::kExploring);
 }
 
+// Maze oto seed 2 left a room unseen: the nearest floor to the frontier at
+// the mouth of the passage leading there was a patch seen through it, an
+// island at the ground's own level (the floor between, nearer the robot than
+// the lowest ring reaches, had no returns), so the frontier counted for
+// nothing. The ground round such an island explores it; an island raised
+// above the ground (a box's or a wall's top) still opens nothing.
+TEST(Subspaces, AFrontierOverAnIslandAtTheGroundsLevelIsExploredFromTheGround) {
+  for (const double island_z : {0.0, 0.9}) {
+    MappedRoom room;
+    const Eigen::Vector3d island(5.0, 10.5, island_z);  // north of the room, unseen from inside
+    room.map.mark_footprint(island, 0.6, 1.5);
+    room.trav.invalidate();
+    const auto island_floor = room.trav.floor_near(island + Eigen::Vector3d(0, 0, 0.3), 0.6, 0.0);
+    ASSERT_TRUE(island_floor) << "island at " << island_z;
+    ASSERT_FALSE(room.trav.on_ground_of_size(*island_floor, 200));
+    FrontierCluster over_island;
+    over_island.cells.assign(room.frontiers.begin(), room.frontiers.begin() + std::min<size_t>(20, room.frontiers.size()));
+    over_island.centroid_W = over_island.lowest_W = island + Eigen::Vector3d(0, 0, 0.3);
+    Subspaces subspaces(kBounds, Subspaces::Config{});
+    subspaces.update_from_frontiers({over_island}, room.trav, 0);
+    const auto cell = subspaces.cell_of(over_island.lowest_W);
+    ASSERT_TRUE(cell);
+    if (island_z == 0.0) {
+      ASSERT_EQ(subspaces.state(*cell), SubspaceState::kExploring);
+      ASSERT_TRUE(subspaces.goal(*cell));
+      EXPECT_TRUE(room.trav.on_ground_of_size(*subspaces.goal(*cell), 200));
+      EXPECT_LT((room.trav.base_W(*subspaces.goal(*cell)) - island).head<2>().norm(), 6.0);
+    } else {
+      EXPECT_NE(subspaces.state(*cell), SubspaceState::kExploring);
+    }
+  }
+}
+
 TEST(Subspaces, FrontiersFarAboveAnyFloorOpenNothing) {
   // A room without ceiling, 2.5 m walls 7-8 m away: the +15° beams clear
   // them, and its frontiers lie above the walls, out of a ground robot's reach.

@@ -83,9 +83,18 @@ void Subspaces::update_from_frontiers(const std::vector<perception::FrontierClus
   for (const perception::FrontierCluster& f : open_clusters) {
     const auto c = cell_of(f.lowest_W);
     if (!c) continue;
-    const auto floor = trav.floor_near(f.lowest_W, 2.0, 6.0);
-    if (!floor || !trav.on_ground_of_size(*floor, kMinGroundCells) || given_up_near(*c, trav.base_W(*floor)))
-      continue;
+    auto floor = trav.floor_near(f.lowest_W, 2.0, 6.0);
+    // The nearest floor may be an island at the ground's own level: floor
+    // seen through an opening whose near side no ray has reached (the lowest
+    // ring meets the floor 2.8 m out). The ground round it, within a cell of
+    // its level, is where the frontier is explored from; the top of a box
+    // or a wall has none.
+    if (floor && !trav.on_ground_of_size(*floor, kMinGroundCells)) {
+      const double res = trav.map().resolution_m();
+      floor = trav.floor_near(trav.base_W(*floor) + Eigen::Vector3d(0, 0, res), 2.0 * res, 6.0,
+                              [&](size_t cell) { return trav.on_ground_of_size(cell, kMinGroundCells); });
+    }
+    if (!floor || given_up_near(*c, trav.base_W(*floor))) continue;
     reachable.push_back({*c, *floor, f.cells.size()});
     open_cells[*c] += f.cells.size();
   }

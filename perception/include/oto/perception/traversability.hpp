@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -124,6 +125,9 @@ class TraversabilityMap {
   // Highest traversable floor cell in the column under p_W within max_drop_m,
   // else within radius_m horizontally (nearest first), else nullopt.
   std::optional<size_t> floor_near(const Eigen::Vector3d& p_W, double max_drop_m, double radius_m) const;
+  // The same search over the columns' highest floor cells that accept holds for.
+  std::optional<size_t> floor_near(const Eigen::Vector3d& p_W, double max_drop_m, double radius_m,
+                                   const std::function<bool(size_t)>& accept) const;
   // Traversable floor within a cell above or below p_W's height, in its
   // column (a point of a straight edge between floor positions).
   std::optional<size_t> floor_under(const Eigen::Vector3d& p_W) const {
