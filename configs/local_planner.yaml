@@ -6,7 +6,8 @@
 # traversability then lets doors the body fits through with 6 cm each side
 # (0.72 m) pass wherever its 0.3 m grid falls, also when the floor beyond
 # them is unseen, and closes places where navigation reports refused motion
-# or gives a way up; the robot drives through narrow doors on their axis
+# or gives a way up; the local planner keeps 0.36 m from obstacles at every
+# path scale; the robot drives through narrow doors on their axis
 # and takes wide blocks' tops for obstacles. Layer it with --config
 # after the profile:
 #   oto_explore --world worlds/indoor.yaml --method tare --config configs/local_planner.yaml
