@@ -12,6 +12,7 @@ add_library(oto_tare
   tare/src/cycle_report.cpp
   tare/src/exploration_planner.cpp
   tare/src/exploration_lookahead.cpp
+  tare/src/exploration_commitment.cpp
   tare/src/strategies.cpp
   tare/src/frontier_inspection.cpp
   tare/src/horizon_roll.cpp
