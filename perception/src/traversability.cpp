@@ -352,13 +352,11 @@ bool TraversabilityMap::on_ground_of_size(size_t cell, size_t min_cells) const {
   return queue.size() >= min_cells;
 }
 
-std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, double max_drop_m,
-                                                    double radius_m) const {
-  return floor_near(p_W, max_drop_m, radius_m, [](size_t) { return true; });
-}
-
-std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, double max_drop_m, double radius_m,
-                                                    const std::function<bool(size_t)>& accept) const {
+// Both searches of floor_near: the plain one's always-true filter inlines
+// (it is asked for every viewpoint and goal).
+template <class Accept>
+std::optional<size_t> TraversabilityMap::floor_near_if(const Eigen::Vector3d& p_W, double max_drop_m, double radius_m,
+                                                       const Accept& accept) const {
   const auto& g = map_.grid();
   const auto l = map_.local_W(p_W);
   const auto drop = static_cast<int64_t>(std::ceil(max_drop_m / map_.resolution_m()));
@@ -376,6 +374,16 @@ std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, 
   for (const auto& [dx, dy] : disc_by_distance(n))
     if (auto c = column(l.x() + dx, l.y() + dy)) return c;
   return std::nullopt;
+}
+
+std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, double max_drop_m,
+                                                    double radius_m) const {
+  return floor_near_if(p_W, max_drop_m, radius_m, [](size_t) { return true; });
+}
+
+std::optional<size_t> TraversabilityMap::floor_near(const Eigen::Vector3d& p_W, double max_drop_m, double radius_m,
+                                                    const std::function<bool(size_t)>& accept) const {
+  return floor_near_if(p_W, max_drop_m, radius_m, accept);
 }
 
 const std::vector<std::array<int, 2>>& TraversabilityMap::disc_by_distance(int n) const {

@@ -160,6 +160,9 @@ class TraversabilityMap {
   double searched_clearance(int64_t x, int64_t y, int64_t z, const Eigen::Vector2d& centre) const;
   Eigen::AlignedBox2d without_noise(const Eigen::AlignedBox2d& extent) const;  // return_noise_m off each side
   bool supported(size_t cell) const;
+  template <class Accept>
+  std::optional<size_t> floor_near_if(const Eigen::Vector3d& p_W, double max_drop_m, double radius_m,
+                                      const Accept& accept) const;
   bool unseen_column(int64_t x, int64_t y, int64_t z) const;
   static constexpr int kMinFloorNeighbours = 5;  // with unseen_supports
   bool compute_floor(size_t cell) const;
